@@ -1,0 +1,45 @@
+cmake_minimum_required(VERSION 3.20)
+project(isph VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
+endif()
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(ISPH_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(ISPH_SANITIZE "Build with AddressSanitizer + UBSan" OFF)
+
+# -ffp-contract=off: no fused multiply-add contraction, so results do not depend on how the
+# compiler schedules a loop (part of the bit-identity guarantee across thread counts).
+add_compile_options(-Wall -Wextra -ffp-contract=off)
+if(CMAKE_BUILD_TYPE STREQUAL "Release")
+  add_compile_options(-O2)
+endif()
+if(ISPH_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale)
+find_package(PNG REQUIRED)
+find_package(Freetype REQUIRED)
+find_package(CLI11 CONFIG QUIET)
+
+set(ISPH_FONT_PATH "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf" CACHE FILEPATH "TrueType font for labels")
+
+add_subdirectory(sim)
+add_subdirectory(render)
+add_subdirectory(app)
+add_subdirectory(bench)
+if(ISPH_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
