@@ -1,0 +1,12 @@
+# isph-render: the command-line driver. app/main.cpp is the only place that exits.
+file(GLOB ISPH_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(REMOVE_ITEM ISPH_APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
+add_library(isph_app STATIC ${ISPH_APP_SOURCES})
+target_include_directories(isph_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(isph_app PUBLIC isph_sim isph_render)
+add_executable(isph-render main.cpp)
+target_link_libraries(isph-render PRIVATE isph_app)
+if(CLI11_FOUND)
+  target_link_libraries(isph-render PRIVATE CLI11::CLI11)
+endif()
+set_target_properties(isph-render PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -1,0 +1,1 @@
+# Benchmarks: not unit tests; run them with scripts/bench.sh.

@@ -1,0 +1,114 @@
+#pragma once
+// SceneSpec: plain structs mirroring the scene JSON (SI units, method names as strings).
+// scene_loader.cpp fills and validates it completely; scene_builder.cpp turns it into Params and
+// the initial SimState. Defaults here are the documented defaults of docs/scenes.md.
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace isph {
+
+using Vec3d = std::array<double, 3>;  // 2D scenes use the first two entries; the third is 0
+
+struct BoxSpec {
+    Vec3d min{0, 0, 0};
+    Vec3d max{0, 0, 0};
+};
+
+struct FluidRegionSpec {
+    BoxSpec box;                 // /fluid/N/box
+    Vec3d velocity{0, 0, 0};     // /fluid/N/velocity, initial velocity [m/s]
+};
+
+struct WallSpec {
+    std::string type = "tank";   // "tank": floor + side walls around [min,max], open top;
+                                 // "box": a solid block of dummy particles filling [min,max]
+    BoxSpec box;
+};
+
+struct PhysicsSpec {
+    double rho0 = 1000.0;        // reference density [kg/m^3]
+    double nu = 1.0e-6;          // kinematic viscosity [m^2/s]
+    Vec3d g{0, -9.81, 0};        // gravity [m/s^2]
+    double alpha = 0.0;          // relaxation coefficient of eq. (2.3) [-]
+    double h_over_d0 = 1.3;      // smoothing length / particle spacing [-]
+};
+
+struct FreeSurfaceSpec {
+    std::string criterion = "div_r";  // "div_r" (position divergence) | "density" (rho < beta rho0)
+    double threshold = 1.6;           // div_r threshold (2D default 1.6, 3D 2.4) or beta
+};
+
+struct ShiftingSpec {
+    bool enabled = true;
+    double coefficient = 2.0;    // A in D = A h max|u| dt (Lind et al. 2012)
+    double max_fraction = 0.2;   // |dr| <= max_fraction * d0
+};
+
+struct MethodSpec {
+    std::string preset = "stabilised";            // "stabilised" | "paper"
+    // the options below are resolved from the preset unless the scene sets them
+    std::optional<std::string> wall_pressure;      // "mirror_neumann" | "ppe_unknowns"
+    std::optional<std::string> pressure_gradient;  // "corrected_difference" | "symmetric"
+    std::optional<bool> laplacian_correction;      // consistent Laplacian on truncated support
+    std::optional<FreeSurfaceSpec> free_surface;
+    std::optional<ShiftingSpec> shifting;
+};
+
+struct TimeSpec {
+    double end = 0.0;              // required [s]
+    double output_interval = 0.0;  // required [s]
+    double cfl = 0.2;              // dt <= cfl h / max|u|
+    double dt_max = 1.0;           // [s]
+};
+
+struct SolverSpec {
+    std::string type = "jacobi-pcg";
+    double tolerance = 1.0e-9;     // relative residual |Ax-b|/|b|
+    int max_iterations = 10000;
+};
+
+struct ProbeSpec {
+    std::string type;              // "pressure" | "surface_height" | "front"
+    std::string name;
+    Vec3d at{0, 0, 0};             // pressure: sampling point [m]
+    double x = 0.0;                // surface_height: gauge position [m]
+};
+
+struct RenderSpec {
+    int width = 960;
+    int height = 540;
+    std::string colormap = "viridis";
+    bool auto_range = true;        // "range": "auto" or [vmin, vmax]
+    double vmin = 0.0, vmax = 1.0;
+    int fps = 25;
+    bool has_view = false;         // "view": {"min","max"}; else fitted to the domain
+    BoxSpec view;
+};
+
+struct OutputSpec {
+    bool frames = true;
+    bool video = true;
+    bool particles = true;         // VTK .vtp + .pvd
+};
+
+struct SceneSpec {
+    std::string source;            // file the scene came from (for messages)
+    std::string name;              // default: file stem
+    std::string description;
+    int dimension = 2;             // 2 | 3
+    BoxSpec domain;                // particles leaving it stop the run
+    double d0 = 0.0;               // initial particle spacing [m] (required, > 0)
+    std::vector<FluidRegionSpec> fluid;
+    std::vector<WallSpec> walls;
+    PhysicsSpec physics;
+    MethodSpec method;
+    TimeSpec time;
+    SolverSpec solver;
+    std::vector<ProbeSpec> probes;
+    RenderSpec render;
+    OutputSpec output;
+};
+
+}  // namespace isph
