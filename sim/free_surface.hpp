@@ -1,0 +1,23 @@
+#pragma once
+// Free-surface detection: the particles that get the Dirichlet condition P = 0.
+//  - div_r: position divergence below a threshold (Lee et al. 2008). With the quintic kernel at
+//    h = 1.3 d0 the first surface layer sits at 1.22-1.50 and the second at 1.74-1.82 (2D), so the
+//    default is 1.6; the usual 1.5 flickers on top-corner particles at 1.501.
+//  - density: summation density below beta rho0 (the paper's kind of rule; beta ~ 0.85 or 0.97).
+#include <cstdint>
+#include <span>
+
+#include "neighbour_grid.hpp"
+#include "params.hpp"
+#include "particles.hpp"
+
+namespace isph {
+
+/// Flags fluid and solid particles on the free surface (walls are never flagged) and the fluid
+/// particles within 2h of one (used by the free-surface treatment of particle shifting).
+template <int D>
+void detect_free_surface(const Params<D>& prm, const Particles<D>& pa, const NeighbourList<D>& nb,
+                         std::span<const Real> rho, std::span<const Real> div_r,
+                         std::span<std::uint8_t> surface, std::span<std::uint8_t> near_surface);
+
+}  // namespace isph

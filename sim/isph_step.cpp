@@ -1,0 +1,232 @@
+#include "isph_step.hpp"
+
+#include <chrono>
+#include <sstream>
+
+#include "diagnostics.hpp"
+#include "free_surface.hpp"
+#include "parallel.hpp"
+#include "particle_shifting.hpp"
+#include "sph_operators.hpp"
+#include "time_step.hpp"
+#include "wall_pressure.hpp"
+
+namespace isph {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point& t0) {
+    const Clock::time_point t1 = Clock::now();
+    const double s = std::chrono::duration<double>(t1 - t0).count();
+    t0 = t1;
+    return s;
+}
+
+template <int D>
+void resize_workspace(StepWorkspace<D>& ws, std::size_t n) {
+    ws.rho.resize(n);
+    ws.div_r.resize(n);
+    ws.surface.resize(n);
+    ws.near_surface.resize(n);
+    ws.L.resize(n);
+    ws.u_star.resize(n);
+    ws.div_u.resize(n);
+    ws.shift.resize(n);
+}
+
+template <int D>
+Real max_speed(const Particles<D>& pa) {
+    return parallel_max(static_cast<Index>(pa.size()), 0.0, [&](Index i) {
+        return pa.kind[i] == Kind::Wall ? 0.0 : pa.u[i].norm();
+    });
+}
+
+// pressure that neighbour j shows to particle i: a wall's mirror value (stabilised rule) or
+// the particle's own pressure
+template <int D>
+struct PressureSeen {
+    const Params<D>& prm;
+    const Particles<D>& pa;
+    std::span<const Real> p;
+    std::span<const Vec<D>> u_star;
+    std::span<const Vec<D>> grad_p;
+    Real dt;
+    Real operator()(Index i, Index j) const {
+        if (pa.kind[j] == Kind::Wall && prm.wall_pressure == WallPressure::MirrorNeumann)
+            return p[i] + mirror_pressure_jump<D>(pa.x[i], pa.x[j], pa.n_wall[j], u_star[i],
+                                                  pa.u[j], grad_p[i], pa.rho_ref[i], dt);
+        return p[j];
+    }
+};
+
+// gradient of the pressure at fluid and solid particles (walls: zero)
+template <int D>
+void pressure_gradient(const Params<D>& prm, const Particles<D>& pa, const StepWorkspace<D>& ws,
+                       const PressureSeen<D>& seen, std::span<Vec<D>> grad) {
+    const Index n = static_cast<Index>(pa.size());
+    const std::span<const Real> m(pa.m);
+    const std::span<const Real> rho(ws.rho);
+    for_each_index(n, [&](Index i) {
+        if (pa.kind[i] == Kind::Wall) { grad[i].setZero(); return; }
+        auto p_of = [&](Index j, Index) { return seen(i, j); };
+        if (prm.gradient == GradientForm::CorrectedDifference)
+            grad[i] = sph::pressure_gradient_corrected<D>(i, ws.nbrs, prm.volume, ws.L[i],
+                                                          seen.p[i], p_of);  // corrected form
+        else
+            grad[i] = sph::pressure_gradient_symmetric<D>(i, ws.nbrs, m, rho, seen.p[i],
+                                                          p_of);  // eq. (2.12)
+    });
+}
+
+// neighbours, summation density, position divergence, gradient correction
+template <int D>
+void particle_geometry(const Params<D>& prm, const Particles<D>& pa, StepWorkspace<D>& ws) {
+    const Index n = static_cast<Index>(pa.size());
+    const Real W0 = prm.kernel.W(0);
+    for_each_index(n, [&](Index i) {
+        ws.rho[i] = sph::density<D>(i, ws.nbrs, pa.m, W0);  // eq. (2.8)
+        ws.div_r[i] = sph::position_divergence<D>(i, ws.nbrs, prm.volume);
+        ws.L[i] = prm.gradient == GradientForm::CorrectedDifference
+                      ? sph::gradient_correction<D>(sph::kernel_moment<D>(i, ws.nbrs, prm.volume))
+                      : Mat<D>::Identity();
+    });
+}
+
+}  // namespace
+
+template <int D>
+void initialise(const Params<D>& prm, SimState<D>& s, StepWorkspace<D>& ws) {
+    const Particles<D>& pa = s.particles;
+    const std::size_t n = pa.size();
+    resize_workspace(ws, n);
+    // the initial pressure is hydrostatic: its gradient rho g is what the first step lags
+    s.grad_p.assign(n, Vec<D>::Zero());
+    for (std::size_t i = 0; i < n; ++i)
+        if (pa.kind[i] != Kind::Wall) s.grad_p[i] = pa.rho_ref[i] * prm.g;
+}
+
+template <int D>
+StepReport advance(const Params<D>& prm, SimState<D>& s, StepWorkspace<D>& ws, Real t_next) {
+    Particles<D>& pa = s.particles;
+    const Index n = static_cast<Index>(pa.size());
+    const Real V = prm.volume;
+    const Real eta2 = 1e-4 * prm.kernel.h * prm.kernel.h;
+    StepReport rep;
+    Clock::time_point t0 = Clock::now();
+    resize_workspace(ws, static_cast<std::size_t>(n));
+
+    // 1. neighbours of x^n (cell-linked list, rows sorted by j)
+    build_neighbours<D>(pa.x, prm.kernel, ws.grid, ws.nbrs);
+    rep.closest_pair = closest_pair<D>(pa, ws.nbrs);
+    rep.times.neighbours = since(t0);
+
+    // 2. <rho^n> by summation, eq. (2.8); free surface -> P = 0
+    particle_geometry(prm, pa, ws);
+    detect_free_surface<D>(prm, pa, ws.nbrs, ws.rho, ws.div_r, ws.surface, ws.near_surface);
+    rep.surface_particles = static_cast<Index>(
+        fixed_order_sum(n, [&](Index i) { return static_cast<Real>(ws.surface[i]); }));
+    rep.times.density = since(t0);
+
+    // 3. time step from the CFL, force and viscous limits, landing on the output time
+    const Real dt = land_on(s.time, stable_dt(prm, max_speed(pa)), t_next);
+    rep.dt = dt;
+
+    // 4. predictor, eq. (2.15): u* = u^n + dt (nu lap u + g); walls keep their velocity
+    for_each_index(n, [&](Index i) {
+        if (pa.kind[i] == Kind::Wall) { ws.u_star[i] = pa.u[i]; return; }
+        ws.u_star[i] = pa.u[i] + dt * (sph::viscous_laplacian<D>(i, ws.nbrs, V, prm.nu, eta2,
+                                                                  pa.u) + prm.g);
+    });
+    // div u*, eq. (2.13); under the mirror rule the wall's normal flux is in the Neumann term of
+    // the PPE, so walls show the particle's own velocity here (no double counting)
+    const bool mirror = prm.wall_pressure == WallPressure::MirrorNeumann;
+    for_each_index(n, [&](Index i) {
+        auto u_of = [&](Index j, Index) -> const Vec<D>& {
+            return mirror && pa.kind[j] == Kind::Wall ? ws.u_star[i] : ws.u_star[j];
+        };
+        ws.div_u[i] = sph::velocity_divergence<D>(i, ws.nbrs, V, ws.u_star[i], u_of);
+    });
+    rep.times.predictor = since(t0);
+
+    // 5. pressure Poisson equation, eqs. (2.3) and (2.16)
+    assemble_pressure_poisson<D>(
+        prm, PpeInputs<D>{pa, ws.nbrs, ws.u_star, ws.div_u, ws.rho, ws.surface, s.grad_p, dt},
+        ws.ppe);
+    rep.ppe_rows = ws.ppe.A.rows;
+    rep.times.ppe_assembly = since(t0);
+
+    // 6. solve, warm-started from the previous pressure
+    const Index rows = ws.ppe.A.rows;
+    ws.p_rows.resize(static_cast<std::size_t>(rows));
+    for_each_index(rows, [&](Index r) { ws.p_rows[r] = pa.p[ws.ppe.particle_of_row[r]]; });
+    rep.ppe = solve_jacobi_pcg(ws.ppe.A, ws.ppe.b, ws.p_rows, prm.ppe.tolerance,
+                               prm.ppe.max_iterations);
+    if (!rep.ppe.converged) {
+        std::ostringstream o;
+        o << "pressure Poisson solve (" << prm.ppe.solver << ", " << rows
+          << " unknowns) did not converge at step " << s.step << ", t = " << s.time
+          << " s: relative residual " << rep.ppe.relative_residual << " after "
+          << rep.ppe.iterations << " iterations (tolerance " << prm.ppe.tolerance
+          << ", max_iterations " << prm.ppe.max_iterations << ")";
+        throw SimulationDiverged(o.str(), s.step, s.time);
+    }
+    for_each_index(n, [&](Index i) {
+        const Index r = ws.ppe.row_of_particle[i];
+        if (r >= 0) pa.p[i] = ws.p_rows[r];
+        else if (pa.kind[i] != Kind::Wall || !mirror) pa.p[i] = 0;  // P = 0 rows
+    });
+    rep.times.ppe_solve = since(t0);
+
+    // 7. correction: u^{n+1} = u* - dt / rho grad P; the gradient is kept for the lagged terms
+    {
+        std::vector<Vec<D>> grad(static_cast<std::size_t>(n));
+        const PressureSeen<D> seen{prm, pa, pa.p, ws.u_star, s.grad_p, dt};
+        pressure_gradient<D>(prm, pa, ws, seen, grad);
+        // wall pressure for output: Shepard mean of the mirror values the fluid sees
+        if (mirror) {
+            for_each_index(n, [&](Index w) {
+                if (pa.kind[w] != Kind::Wall) return;
+                Real num = 0, den = 0;
+                for (Index k = ws.nbrs.begin(w); k < ws.nbrs.end(w); ++k) {
+                    const Index i = ws.nbrs.j[k];
+                    if (pa.kind[i] == Kind::Wall) continue;
+                    num += ws.nbrs.pair[k].W * seen(i, w);
+                    den += ws.nbrs.pair[k].W;
+                }
+                pa.p[w] = den > 0 ? num / den : 0.0;
+            });
+        }
+        for_each_index(n, [&](Index i) {
+            if (pa.kind[i] == Kind::Wall) return;
+            pa.u[i] = ws.u_star[i] - (dt / pa.rho_ref[i]) * grad[i];
+        });
+        s.grad_p.swap(grad);
+    }
+    rep.times.correction = since(t0);
+
+    // 8. particle shifting (Lind et al. 2012) computed on x^n, then positions x^{n+1}
+    const Real u_max = max_speed(pa);
+    if (prm.shifting.enabled)
+        particle_shifting<D>(prm, pa, ws.nbrs, ws.near_surface, u_max, dt, ws.shift);
+    for_each_index(n, [&](Index i) {
+        if (pa.kind[i] == Kind::Wall) return;
+        pa.x[i] += dt * pa.u[i];
+        if (prm.shifting.enabled) pa.x[i] += ws.shift[i];
+    });
+    rep.times.shifting = since(t0);
+
+    s.time = s.time + dt == t_next || t_next - (s.time + dt) < 1e-12 * t_next ? t_next : s.time + dt;
+    ++s.step;
+    s.dt_prev = dt;
+    rep.u_max = u_max;
+    check_state<D>(prm, s);
+    return rep;
+}
+
+template void initialise<2>(const Params<2>&, SimState<2>&, StepWorkspace<2>&);
+template void initialise<3>(const Params<3>&, SimState<3>&, StepWorkspace<3>&);
+template StepReport advance<2>(const Params<2>&, SimState<2>&, StepWorkspace<2>&, Real);
+template StepReport advance<3>(const Params<3>&, SimState<3>&, StepWorkspace<3>&, Real);
+
+}  // namespace isph

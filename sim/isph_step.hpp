@@ -1,0 +1,46 @@
+#pragma once
+// advance(): one projection time step of the ISPH method, read top to bottom as the paper's
+// algorithm (section 2), with the stabilisations named in Params.
+#include "params.hpp"
+#include "ppe_solver.hpp"
+#include "sim_state.hpp"
+#include "workspace.hpp"
+
+namespace isph {
+
+/// Wall time of each stage of one step [s].
+struct StageTimes {
+    double neighbours = 0, density = 0, predictor = 0, ppe_assembly = 0, ppe_solve = 0,
+           correction = 0, shifting = 0;
+    StageTimes& operator+=(const StageTimes& o) {
+        neighbours += o.neighbours; density += o.density; predictor += o.predictor;
+        ppe_assembly += o.ppe_assembly; ppe_solve += o.ppe_solve; correction += o.correction;
+        shifting += o.shifting;
+        return *this;
+    }
+    double total() const {
+        return neighbours + density + predictor + ppe_assembly + ppe_solve + correction + shifting;
+    }
+};
+
+struct StepReport {
+    Real dt = 0;
+    SolveReport ppe;
+    Index ppe_rows = 0;
+    Index surface_particles = 0;
+    Real u_max = 0;         // max fluid speed after the step [m/s]
+    Real closest_pair = 0;  // at the start of the step [m]
+    StageTimes times;
+};
+
+/// Prepares the state once after building it: gradient of the initial pressure (the lagged
+/// terms of the first step).
+template <int D>
+void initialise(const Params<D>& prm, SimState<D>& s, StepWorkspace<D>& ws);
+
+/// Advances s by one step that does not pass t_next (the next output time), landing on it
+/// exactly when it is near. Throws SimulationDiverged on a numerical failure.
+template <int D>
+StepReport advance(const Params<D>& prm, SimState<D>& s, StepWorkspace<D>& ws, Real t_next);
+
+}  // namespace isph

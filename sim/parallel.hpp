@@ -1,0 +1,55 @@
+#pragma once
+// Parallel loops and reductions whose results do not depend on the thread count.
+// Per-particle loops are gather-only (i writes only index i), so any schedule gives the same
+// bits. Reductions are done over fixed blocks whose partial results are combined in block order:
+// never `omp reduction(+)` on floats and never per-thread accumulators (STYLE rule 11).
+#include <algorithm>
+#include <vector>
+
+#include "types.hpp"
+
+namespace isph {
+
+inline constexpr Index kReductionBlock = 2048;
+
+template <class F>
+void for_each_index(Index n, F&& f) {
+#pragma omp parallel for schedule(static)
+    for (Index i = 0; i < n; ++i) f(i);
+}
+
+/// sum_{i<n} f(i), with a fixed summation order independent of the thread count.
+template <class F>
+Real fixed_order_sum(Index n, F&& f) {
+    const Index nb = (n + kReductionBlock - 1) / kReductionBlock;
+    std::vector<Real> part(static_cast<std::size_t>(nb), 0.0);
+#pragma omp parallel for schedule(static)
+    for (Index b = 0; b < nb; ++b) {
+        Real s = 0.0;
+        const Index e = std::min<Index>(n, (b + 1) * kReductionBlock);
+        for (Index i = b * kReductionBlock; i < e; ++i) s += f(i);
+        part[static_cast<std::size_t>(b)] = s;
+    }
+    Real s = 0.0;
+    for (Real v : part) s += v;
+    return s;
+}
+
+/// max_{i<n} f(i) (init if n == 0). max is exact, so any order gives the same bits.
+template <class F>
+Real parallel_max(Index n, Real init, F&& f) {
+    const Index nb = (n + kReductionBlock - 1) / kReductionBlock;
+    std::vector<Real> part(static_cast<std::size_t>(nb), init);
+#pragma omp parallel for schedule(static)
+    for (Index b = 0; b < nb; ++b) {
+        Real s = init;
+        const Index e = std::min<Index>(n, (b + 1) * kReductionBlock);
+        for (Index i = b * kReductionBlock; i < e; ++i) s = std::max(s, f(i));
+        part[static_cast<std::size_t>(b)] = s;
+    }
+    Real s = init;
+    for (Real v : part) s = std::max(s, v);
+    return s;
+}
+
+}  // namespace isph

@@ -1,0 +1,68 @@
+#pragma once
+// Params<D>: everything the step needs that never changes after load (MuJoCo's mjModel).
+// Method names from the scene are resolved to enums here, once.
+#include <string>
+
+#include "kernel_quintic.hpp"
+#include "types.hpp"
+
+namespace isph {
+
+/// How wall (dummy) particles get their pressure.
+enum class WallPressure {
+    MirrorNeumann,  // pairwise mirror P_w = P_i + dP (projection Neumann condition); walls off the
+                    // matrix (Adami, Hu & Adams 2012 style extrapolation; see wall_pressure.hpp)
+    PpeUnknowns,    // the paper: dummies are PPE unknowns with the fluid's equation
+};
+
+/// Pressure gradient of the correction step.
+enum class GradientForm {
+    CorrectedDifference,  // kernel-gradient-corrected difference form (Randles & Libersky 1996)
+    Symmetric,            // eq. (2.12) as written
+};
+
+enum class FreeSurfaceCriterion { DivR, Density };
+
+struct FreeSurfaceParams {
+    FreeSurfaceCriterion criterion = FreeSurfaceCriterion::DivR;
+    Real threshold = 1.6;  // div r (2D 1.6, 3D 2.4) or beta for rho < beta rho0
+};
+
+struct ShiftingParams {
+    bool enabled = true;
+    Real coefficient = 2.0;   // A in D = A h max|u| dt (Lind et al. 2012)
+    Real max_fraction = 0.2;  // |dr| <= max_fraction d0
+};
+
+struct PpeParams {
+    std::string solver = "jacobi-pcg";
+    Real tolerance = 1e-9;      // relative residual |b - A x| / |b|
+    int max_iterations = 10000;
+};
+
+template <int D>
+struct Params {
+    Real d0 = 0;                 // initial particle spacing [m]
+    QuinticKernel<D> kernel{0};  // h = h_over_d0 d0
+    Real rho0 = 1000;            // [kg/m^3]
+    Real nu = 1e-6;              // [m^2/s]
+    Vec<D> g = Vec<D>::Zero();   // [m/s^2]
+    Real alpha = 0;              // eq. (2.3) relaxation coefficient [-]
+    Real volume = 0;             // particle volume d0^D [m^D] (same for every particle)
+
+    WallPressure wall_pressure = WallPressure::MirrorNeumann;
+    GradientForm gradient = GradientForm::CorrectedDifference;
+    bool laplacian_correction = true;  // consistent Laplacian on truncated support
+    FreeSurfaceParams free_surface;
+    ShiftingParams shifting;
+    PpeParams ppe;
+
+    Real cfl = 0.2;                // dt <= cfl h / max|u|
+    Real dt_max = 1.0;             // [s]
+    Real t_end = 0;                // [s]
+    Real output_interval = 0;      // [s]
+
+    Vec<D> domain_min = Vec<D>::Zero(), domain_max = Vec<D>::Zero();  // fluid must stay inside
+};
+
+}  // namespace isph

@@ -1,0 +1,59 @@
+#include "particle_shifting.hpp"
+
+#include <cmath>
+
+#include "parallel.hpp"
+
+namespace isph {
+
+template <int D>
+void particle_shifting(const Params<D>& prm, const Particles<D>& pa, const NeighbourList<D>& nb,
+                       std::span<const std::uint8_t> near_surface, Real u_max, Real dt,
+                       std::span<Vec<D>> shift) {
+    const Index n = static_cast<Index>(pa.size());
+    constexpr Real kR = 0.2;  // tensile coefficient R
+    const Real W_d0 = prm.kernel.W(prm.d0);
+    const Real Dcoef = prm.shifting.coefficient * prm.kernel.h * u_max * dt;
+    const Real cap = prm.shifting.max_fraction * prm.d0;
+    const Real V = prm.volume;
+    for_each_index(n, [&](Index i) {
+        shift[i].setZero();
+        if (pa.kind[i] != Kind::Fluid) return;
+        Vec<D> gradC = Vec<D>::Zero();
+        Vec<D> normal = Vec<D>::Zero();  // sum_j grad W_ij: points into the fluid at the surface
+        Index wall = -1;                 // nearest wall particle
+        Real wall_r = 2.0 * prm.d0;
+        for (Index k = nb.begin(i); k < nb.end(i); ++k) {
+            const Pair<D>& q = nb.pair[k];
+            const Real w = q.W / W_d0;
+            const Vec<D> gW = q.r_ij * (q.dW / q.r);
+            gradC += (1.0 + kR * w * w * w * w) * gW;
+            normal += gW;
+            if (pa.kind[nb.j[k]] == Kind::Wall && q.r < wall_r) { wall = nb.j[k]; wall_r = q.r; }
+        }
+        Vec<D> dr = (-Dcoef * V) * gradC;
+        if (near_surface[i]) {
+            const Real nn = normal.norm();
+            if (nn > 0) {
+                const Vec<D> e = normal / nn;
+                dr -= dr.dot(e) * e;
+            }
+        }
+        // never shift towards a wall: that motion is the pressure's job (no-penetration)
+        if (wall >= 0) {
+            const Vec<D>& nw = pa.n_wall[wall];
+            const Real into = dr.dot(nw);
+            if (into < 0) dr -= into * nw;
+        }
+        const Real len = dr.norm();
+        if (len > cap) dr *= cap / len;
+        shift[i] = dr;
+    });
+}
+
+template void particle_shifting<2>(const Params<2>&, const Particles<2>&, const NeighbourList<2>&,
+                                   std::span<const std::uint8_t>, Real, Real, std::span<Vec<2>>);
+template void particle_shifting<3>(const Params<3>&, const Particles<3>&, const NeighbourList<3>&,
+                                   std::span<const std::uint8_t>, Real, Real, std::span<Vec<3>>);
+
+}  // namespace isph

@@ -1,0 +1,110 @@
+#include "pressure_poisson.hpp"
+
+#include "parallel.hpp"
+#include "sph_operators.hpp"
+#include "wall_pressure.hpp"
+
+namespace isph {
+
+template <int D>
+bool is_ppe_unknown(const Params<D>& prm, const Particles<D>& pa, std::span<const std::uint8_t> surface,
+                    Index i) {
+    if (pa.kind[i] == Kind::Wall) return prm.wall_pressure == WallPressure::PpeUnknowns;
+    return !surface[i];
+}
+
+template <int D>
+void assemble_pressure_poisson(const Params<D>& prm, const PpeInputs<D>& in, PpeSystem& sys) {
+    const Particles<D>& pa = in.particles;
+    const NeighbourList<D>& nb = in.nbrs;
+    const Index n = static_cast<Index>(pa.size());
+    const Real V = prm.volume;
+    const Real eta2 = 1e-4 * prm.kernel.h * prm.kernel.h;  // eq. (2.14): eta^2 = 0.0001 h^2
+    const bool mirror = prm.wall_pressure == WallPressure::MirrorNeumann;
+    const Real dt = in.dt;
+
+    // rows: unknowns in particle order. In the paper's rule, a wall particle without any fluid
+    // or solid neighbour would be an isolated row (singular): it is held at P = 0 instead.
+    sys.row_of_particle.assign(static_cast<std::size_t>(n), -1);
+    sys.particle_of_row.clear();
+    for (Index i = 0; i < n; ++i) {
+        bool unknown = is_ppe_unknown(prm, pa, in.surface, i);
+        if (unknown && pa.kind[i] == Kind::Wall) {
+            bool touches = false;
+            for (Index k = nb.begin(i); k < nb.end(i) && !touches; ++k)
+                touches = pa.kind[nb.j[k]] != Kind::Wall;
+            unknown = touches;
+        }
+        if (unknown) {
+            sys.row_of_particle[i] = static_cast<Index>(sys.particle_of_row.size());
+            sys.particle_of_row.push_back(i);
+        }
+    }
+    const Index rows = static_cast<Index>(sys.particle_of_row.size());
+    CsrMatrix& A = sys.A;
+    A.rows = rows;
+    A.row_ptr.assign(static_cast<std::size_t>(rows) + 1, 0);
+    for (Index r = 0; r < rows; ++r) {
+        const Index i = sys.particle_of_row[r];
+        Index c = 1;  // diagonal
+        for (Index k = nb.begin(i); k < nb.end(i); ++k) c += sys.row_of_particle[nb.j[k]] >= 0;
+        A.row_ptr[r + 1] = A.row_ptr[r] + c;
+    }
+    A.col.resize(static_cast<std::size_t>(A.row_ptr[rows]));
+    A.val.resize(A.col.size());
+    sys.b.resize(static_cast<std::size_t>(rows));
+
+    for_each_index(rows, [&](Index r) {
+        const Index i = sys.particle_of_row[r];
+        const Real rho_i = pa.rho_ref[i];
+        // source of eq. (2.3), per unit density
+        Real b = -(in.div_u[i] / dt + prm.alpha * (prm.rho0 - in.rho[i]) / (prm.rho0 * dt * dt));
+        Real diag = 0;
+        Vec<D> c = Vec<D>::Zero();  // c_i = sum_j K_ij (x_j - x_i)
+        Index slot = A.row_ptr[r];
+        bool diag_placed = false;
+        Index diag_slot = -1;
+        for (Index k = nb.begin(i); k < nb.end(i); ++k) {
+            const Index j = nb.j[k];
+            const Pair<D>& q = nb.pair[k];
+            const bool wall_j = pa.kind[j] == Kind::Wall;
+            const Real rho_j = wall_j ? rho_i : pa.rho_ref[j];
+            const Real K = sph::laplacian_weight(V, rho_i, rho_j, q.r, q.dW, eta2);  // eq. (2.16)
+            c -= K * q.r_ij;
+            if (!diag_placed && j > i) {
+                diag_slot = slot++;
+                A.col[diag_slot] = r;
+                diag_placed = true;
+            }
+            if (wall_j && mirror) {
+                // mirror value P_w = P_i + dP: the pair is known, it goes to the right-hand side
+                b += K * mirror_pressure_jump<D>(pa.x[i], pa.x[j], pa.n_wall[j], in.u_star[i],
+                                                 pa.u[j], in.grad_p_prev[i], rho_i, dt);
+                continue;
+            }
+            diag += K;
+            const Index rj = sys.row_of_particle[j];
+            if (rj >= 0) {
+                A.col[slot] = rj;
+                A.val[slot] = -K;
+                ++slot;
+            }
+            // else: Dirichlet P_j = 0 (free surface, or an isolated wall in the paper's rule)
+        }
+        if (!diag_placed) {
+            diag_slot = slot++;
+            A.col[diag_slot] = r;
+        }
+        A.val[diag_slot] = diag;
+        // consistent Laplacian on a truncated support: lap P ~ sum K (P_j - P_i) - c . grad P
+        if (prm.laplacian_correction && pa.kind[i] != Kind::Wall) b -= c.dot(in.grad_p_prev[i]);
+        sys.b[r] = b;
+    });
+}
+
+template void assemble_pressure_poisson<2>(const Params<2>&, const PpeInputs<2>&, PpeSystem&);
+template void assemble_pressure_poisson<3>(const Params<3>&, const PpeInputs<3>&, PpeSystem&);
+template bool is_ppe_unknown<2>(const Params<2>&, const Particles<2>&, std::span<const std::uint8_t>, Index);
+template bool is_ppe_unknown<3>(const Params<3>&, const Particles<3>&, std::span<const std::uint8_t>, Index);
+
+}  // namespace isph

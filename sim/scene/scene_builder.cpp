@@ -1,0 +1,113 @@
+#include "scene/scene_builder.hpp"
+
+#include <cmath>
+
+#include "dummy_particles.hpp"
+
+namespace isph {
+
+ResolvedMethod resolve_method(const MethodSpec& m, int dimension) {
+    ResolvedMethod r;
+    const bool paper = m.preset == "paper";
+    // paper: the method exactly as written (dummies in the PPE, eq. (2.12), density threshold,
+    // no shifting); stabilised: the established fixes, each named in params.hpp
+    r.wall_pressure = paper ? WallPressure::PpeUnknowns : WallPressure::MirrorNeumann;
+    r.gradient = paper ? GradientForm::Symmetric : GradientForm::CorrectedDifference;
+    r.laplacian_correction = !paper;
+    r.free_surface = paper ? FreeSurfaceParams{FreeSurfaceCriterion::Density, 0.97}
+                           : FreeSurfaceParams{FreeSurfaceCriterion::DivR, dimension == 2 ? 1.6 : 2.4};
+    r.shifting = ShiftingParams{!paper, 2.0, 0.2};
+    if (m.wall_pressure)
+        r.wall_pressure = *m.wall_pressure == "ppe_unknowns" ? WallPressure::PpeUnknowns
+                                                             : WallPressure::MirrorNeumann;
+    if (m.pressure_gradient)
+        r.gradient = *m.pressure_gradient == "symmetric" ? GradientForm::Symmetric
+                                                         : GradientForm::CorrectedDifference;
+    if (m.laplacian_correction) r.laplacian_correction = *m.laplacian_correction;
+    if (m.free_surface) {
+        r.free_surface.criterion = m.free_surface->criterion == "density"
+                                       ? FreeSurfaceCriterion::Density
+                                       : FreeSurfaceCriterion::DivR;
+        r.free_surface.threshold = m.free_surface->threshold;
+    }
+    if (m.shifting)
+        r.shifting = ShiftingParams{m.shifting->enabled, m.shifting->coefficient,
+                                    m.shifting->max_fraction};
+    return r;
+}
+
+template <int D>
+Params<D> make_params(const SceneSpec& spec) {
+    Params<D> p;
+    p.d0 = spec.d0;
+    p.kernel = QuinticKernel<D>{spec.physics.h_over_d0 * spec.d0};
+    p.rho0 = spec.physics.rho0;
+    p.nu = spec.physics.nu;
+    p.g = to_vec<D>(spec.physics.g);
+    p.alpha = spec.physics.alpha;
+    p.volume = std::pow(spec.d0, D);
+    const ResolvedMethod m = resolve_method(spec.method, D);
+    p.wall_pressure = m.wall_pressure;
+    p.gradient = m.gradient;
+    p.laplacian_correction = m.laplacian_correction;
+    p.free_surface = m.free_surface;
+    p.shifting = m.shifting;
+    p.ppe = PpeParams{spec.solver.type, spec.solver.tolerance, spec.solver.max_iterations};
+    p.cfl = spec.time.cfl;
+    p.dt_max = spec.time.dt_max;
+    p.t_end = spec.time.end;
+    p.output_interval = spec.time.output_interval;
+    p.domain_min = to_vec<D>(spec.domain.min);
+    p.domain_max = to_vec<D>(spec.domain.max);
+    return p;
+}
+
+template <int D>
+SimState<D> make_initial_state(const SceneSpec& spec, const Params<D>& prm) {
+    SimState<D> s;
+    Particles<D>& pa = s.particles;
+    const Real d0 = prm.d0;
+    const Real m = prm.rho0 * prm.volume;
+    const Real gmag = prm.g.norm();
+    auto in_block = [&](const Vec<D>& x) {
+        for (const WallSpec& w : spec.walls) {
+            if (w.type != "box") continue;
+            const Vec<D> lo = to_vec<D>(w.box.min), hi = to_vec<D>(w.box.max);
+            if ((x.array() > lo.array()).all() && (x.array() < hi.array()).all()) return true;
+        }
+        return false;
+    };
+    // fluid on the lattice min + (k + 1/2) d0, hydrostatic pressure below each region's top
+    for (const FluidRegionSpec& f : spec.fluid) {
+        const Vec<D> lo = to_vec<D>(f.box.min), hi = to_vec<D>(f.box.max);
+        Eigen::Matrix<int, D, 1> cnt, idx = Eigen::Matrix<int, D, 1>::Zero();
+        for (int d = 0; d < D; ++d) cnt[d] = std::max(1, static_cast<int>(std::lround((hi[d] - lo[d]) / d0)));
+        const Vec<D> u0 = to_vec<D>(f.velocity);
+        while (true) {
+            Vec<D> x;
+            for (int d = 0; d < D; ++d) x[d] = lo[d] + (idx[d] + 0.5) * d0;
+            if (!in_block(x)) {
+                pa.add(x, u0, m, prm.rho0, Kind::Fluid, -1);
+                pa.p.back() = prm.rho0 * gmag * (hi[1] - x[1]);
+            }
+            int d = 0;
+            while (d < D && ++idx[d] == cnt[d]) idx[d++] = 0;
+            if (d == D) break;
+        }
+    }
+    const int layers = wall_layers(prm.kernel.h, d0);
+    for (std::size_t w = 0; w < spec.walls.size(); ++w) {
+        const WallSpec& ws = spec.walls[w];
+        const Vec<D> lo = to_vec<D>(ws.box.min), hi = to_vec<D>(ws.box.max);
+        if (ws.type == "tank") seed_tank<D>(pa, lo, hi, d0, layers, prm.rho0, static_cast<int>(w));
+        else seed_block<D>(pa, lo, hi, d0, prm.rho0, static_cast<int>(w));
+    }
+    return s;
+}
+
+template Params<2> make_params<2>(const SceneSpec&);
+template Params<3> make_params<3>(const SceneSpec&);
+template SimState<2> make_initial_state<2>(const SceneSpec&, const Params<2>&);
+template SimState<3> make_initial_state<3>(const SceneSpec&, const Params<3>&);
+
+}  // namespace isph

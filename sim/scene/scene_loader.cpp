@@ -1,0 +1,436 @@
+// Scene JSON -> SceneSpec, validated completely (STYLE rule 14): every key consumed or reported,
+// types and ranges checked by JsonReader, cross-field constraints checked here. The schema is
+// documented in docs/scenes.md; keep the two in step.
+#include "scene/scene_loader.hpp"
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "scene/json_reader.hpp"
+
+namespace isph {
+
+using nlohmann::json;
+
+namespace {
+
+// names accepted by string-valued options; the one place to extend when a method or solver is added
+const std::vector<std::string> kWallTypes = {"tank", "box"};
+const std::vector<std::string> kPresets = {"stabilised", "paper"};
+const std::vector<std::string> kWallPressureRules = {"mirror_neumann", "ppe_unknowns"};
+const std::vector<std::string> kPressureGradients = {"corrected_difference", "symmetric"};
+const std::vector<std::string> kFreeSurfaceCriteria = {"div_r", "density"};
+const std::vector<std::string> kSolverTypes = {"jacobi-pcg"};
+const std::vector<std::string> kProbeTypes = {"pressure", "surface_height", "front"};
+const std::vector<std::string> kColormaps = {"viridis", "cividis", "jet"};
+
+// free-surface thresholds used when a scene names the criterion but gives no threshold
+constexpr double kDivRThreshold2d = 1.6;  // div r of a full 2D support is 2
+constexpr double kDivRThreshold3d = 2.4;  // and 3 in 3D
+constexpr double kDensityThreshold = 0.85;
+
+constexpr const char* kAxis[3] = {"x", "y", "z"};
+
+std::string format_point(const Vec3d& p, int dimension) {
+    std::string out = "[";
+    for (int k = 0; k < dimension; ++k) out += (k ? ", " : "") + format_number(p[k]);
+    return out + "]";
+}
+
+[[noreturn]] void fail_at(const JsonReader& r, const std::string& message) {
+    throw InputError(r.source(), r.pointer(), message);
+}
+
+// ---- shared pieces ------------------------------------------------------------------------------
+
+// {min, max} of `r` with min < max in every direction
+BoxSpec read_box(JsonReader& r, int dim) {
+    BoxSpec box;
+    box.min = r.vector("min", dim);
+    box.max = r.vector("max", dim);
+    for (int k = 0; k < dim; ++k) {
+        if (!(box.min[k] < box.max[k])) {
+            fail_at(r, "expected min < max in every direction, got min = " +
+                           format_point(box.min, dim) + " and max = " + format_point(box.max, dim) +
+                           " (" + kAxis[k] + ": " + format_number(box.min[k]) +
+                           " >= " + format_number(box.max[k]) + ")");
+        }
+    }
+    return box;
+}
+
+// the first coordinate of p outside [domain.min, domain.max], or -1
+int axis_outside(const Vec3d& p, const BoxSpec& domain, int dim) {
+    for (int k = 0; k < dim; ++k) {
+        if (p[k] < domain.min[k] || p[k] > domain.max[k]) return k;
+    }
+    return -1;
+}
+
+std::string domain_text(const BoxSpec& domain, int dim) {
+    return "the domain " + format_point(domain.min, dim) + " to " + format_point(domain.max, dim);
+}
+
+// a point given by `key` of `r` lies inside the domain
+void check_inside(const JsonReader& r, const std::string& key, const Vec3d& p,
+                  const BoxSpec& domain, int dim, const std::string& what) {
+    const int k = axis_outside(p, domain, dim);
+    if (k < 0) return;
+    const bool below = p[k] < domain.min[k];
+    r.fail(key, "expected " + what + " inside " + domain_text(domain, dim) + ", got " +
+                    format_point(p, dim) + " (" + kAxis[k] + " = " + format_number(p[k]) +
+                    (below ? " < domain min " + format_number(domain.min[k])
+                           : " > domain max " + format_number(domain.max[k])) +
+                    ")");
+}
+
+// ---- sections -----------------------------------------------------------------------------------
+
+int read_dimension(JsonReader& top) {
+    const JsonValue v = top.get("dimension", "2 or 3");
+    if (!v.json().is_number_integer() || (v.json() != 2 && v.json() != 3)) {
+        v.fail_expected("2 or 3");
+    }
+    return v.json().get<int>();
+}
+
+FluidRegionSpec read_fluid(JsonReader& r, const SceneSpec& s) {
+    const int dim = s.dimension;
+    FluidRegionSpec f;
+    JsonReader box = r.object("box");
+    f.box = read_box(box, dim);
+    box.finish();
+    check_inside(box, "min", f.box.min, s.domain, dim, "a corner");
+    check_inside(box, "max", f.box.max, s.domain, dim, "a corner");
+    for (int k = 0; k < dim; ++k) {
+        // relative slack so that e.g. 0.3 - 0.2 still counts as one spacing of 0.1
+        const double width = f.box.max[k] - f.box.min[k];
+        if (width < s.d0 * (1.0 - 1e-9)) {
+            fail_at(box, std::string("expected a box at least d0 = ") + format_number(s.d0) +
+                             " wide in every direction, got a width of " + format_number(width) +
+                             " in " + kAxis[k]);
+        }
+    }
+    f.velocity = r.vector_or("velocity", f.velocity, dim);
+    r.finish();
+    return f;
+}
+
+WallSpec read_wall(JsonReader& r, const SceneSpec& s) {
+    WallSpec w;
+    w.type = r.string_or("type", w.type, kWallTypes);
+    w.box = read_box(r, s.dimension);
+    r.finish();
+    check_inside(r, "min", w.box.min, s.domain, s.dimension, "a corner");
+    check_inside(r, "max", w.box.max, s.domain, s.dimension, "a corner");
+    return w;
+}
+
+PhysicsSpec read_physics(JsonReader& r, int dim) {
+    PhysicsSpec p;
+    p.rho0 = r.number_or("rho0", p.rho0, NumberRange::positive());
+    p.nu = r.number_or("nu", p.nu, NumberRange::non_negative());
+    p.g = r.vector_or("g", p.g, dim);
+    p.alpha = r.number_or("alpha", p.alpha, NumberRange::non_negative());
+    p.h_over_d0 = r.number_or("h_over_d0", p.h_over_d0, NumberRange::closed(1.0, 2.0));
+    r.finish();
+    return p;
+}
+
+// the criterion defaults to the preset's ("density" for "paper", as in the paper), the threshold
+// to the criterion's
+FreeSurfaceSpec read_free_surface(JsonReader& r, const std::string& preset, int dim) {
+    FreeSurfaceSpec f;
+    const std::string criterion = preset == "paper" ? "density" : f.criterion;
+    f.criterion = r.string_or("criterion", criterion, kFreeSurfaceCriteria);
+    const bool density = f.criterion == "density";
+    const std::optional<double> threshold = r.optional_number("threshold", NumberRange::positive());
+    if (density && threshold && *threshold >= 1.0) {
+        r.fail_expected("threshold",
+                        "a number in (0, 1) for criterion \"density\" (rho < beta rho0)");
+    }
+    const double fallback =
+        density ? kDensityThreshold : (dim == 2 ? kDivRThreshold2d : kDivRThreshold3d);
+    f.threshold = threshold.value_or(fallback);
+    r.finish();
+    return f;
+}
+
+ShiftingSpec read_shifting(JsonReader& r) {
+    ShiftingSpec sh;
+    sh.enabled = r.boolean_or("enabled", sh.enabled);
+    sh.coefficient = r.number_or("coefficient", sh.coefficient, NumberRange::non_negative());
+    sh.max_fraction = r.number_or("max_fraction", sh.max_fraction, NumberRange::open_closed(0, 1));
+    r.finish();
+    return sh;
+}
+
+MethodSpec read_method(JsonReader& r, int dim) {
+    MethodSpec m;
+    m.preset = r.string_or("preset", m.preset, kPresets);
+    m.wall_pressure = r.optional_string("wall_pressure", kWallPressureRules);
+    m.pressure_gradient = r.optional_string("pressure_gradient", kPressureGradients);
+    m.laplacian_correction = r.optional_boolean("laplacian_correction");
+    if (std::optional<JsonReader> fs = r.optional_object("free_surface")) {
+        m.free_surface = read_free_surface(*fs, m.preset, dim);
+    }
+    if (std::optional<JsonReader> sh = r.optional_object("shifting")) {
+        m.shifting = read_shifting(*sh);
+    }
+    r.finish();
+    return m;
+}
+
+TimeSpec read_time(JsonReader& r) {
+    TimeSpec t;
+    t.end = r.number("end", NumberRange::positive());
+    t.output_interval = r.number("output_interval", NumberRange::positive());
+    t.cfl = r.number_or("cfl", t.cfl, NumberRange::open_closed(0, 1));
+    t.dt_max = r.number_or("dt_max", t.dt_max, NumberRange::positive());
+    r.finish();
+    if (t.output_interval > t.end) {
+        r.fail_expected("output_interval", "a number <= time.end = " + format_number(t.end));
+    }
+    return t;
+}
+
+SolverSpec read_solver(JsonReader& r) {
+    SolverSpec sv;
+    sv.type = r.string_or("type", sv.type, kSolverTypes);
+    sv.tolerance = r.number_or("tolerance", sv.tolerance, NumberRange::open_closed(0, 1e-2));
+    sv.max_iterations = r.integer_or("max_iterations", sv.max_iterations, NumberRange::at_least(1));
+    r.finish();
+    return sv;
+}
+
+bool is_probe_name(const std::string& name) {
+    if (name.empty()) return false;
+    for (const char c : name) {
+        const bool ok = (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') ||
+                        (c >= '0' && c <= '9') || c == '_' || c == '-';
+        if (!ok) return false;
+    }
+    return true;
+}
+
+std::vector<ProbeSpec> read_probes(std::vector<JsonReader> readers, const SceneSpec& s) {
+    std::vector<ProbeSpec> probes;
+    std::map<std::string, std::string> pointer_of_name;
+    for (JsonReader& r : readers) {
+        ProbeSpec p;
+        p.type = r.string("type", kProbeTypes);
+        p.name = r.string("name");
+        if (!is_probe_name(p.name)) {
+            r.fail_expected("name", "a non-empty name of letters, digits, '_' and '-'");
+        }
+        const auto [it, inserted] = pointer_of_name.emplace(p.name, r.pointer());
+        if (!inserted) {
+            r.fail("name", "expected a unique probe name, got \"" + p.name +
+                               "\" (already used by " + it->second + ")");
+        }
+        if (p.type == "pressure") {
+            p.at = r.vector("at", s.dimension);
+            check_inside(r, "at", p.at, s.domain, s.dimension, "a point");
+        } else if (p.type == "surface_height") {
+            p.x = r.number("x");
+            if (p.x < s.domain.min[0] || p.x > s.domain.max[0]) {
+                r.fail_expected("x", "a number in [" + format_number(s.domain.min[0]) + ", " +
+                                         format_number(s.domain.max[0]) + "] (the domain in x)");
+            }
+        }
+        r.finish();
+        probes.push_back(p);
+    }
+    return probes;
+}
+
+RenderSpec read_render(JsonReader& r, int dim) {
+    RenderSpec rs;
+    rs.width = r.integer_or("width", rs.width, NumberRange::closed(16, 8192));
+    rs.height = r.integer_or("height", rs.height, NumberRange::closed(16, 8192));
+    rs.colormap = r.string_or("colormap", rs.colormap, kColormaps);
+    if (std::optional<JsonValue> range = r.find("range")) {
+        const json& v = range->json();
+        const bool pair = v.is_array() && v.size() == 2 && v[0].is_number() && v[1].is_number();
+        if (v.is_string() && v == "auto") {
+            rs.auto_range = true;
+        } else if (pair) {
+            rs.auto_range = false;
+            rs.vmin = v[0].get<double>();
+            rs.vmax = v[1].get<double>();
+            if (!(rs.vmin < rs.vmax)) range->fail_expected("[vmin, vmax] with vmin < vmax");
+        } else {
+            range->fail_expected("\"auto\" or [vmin, vmax]");
+        }
+    }
+    rs.fps = r.integer_or("fps", rs.fps, NumberRange::closed(1, 240));
+    if (std::optional<JsonReader> view = r.optional_object("view")) {
+        rs.view = read_box(*view, dim);
+        view->finish();
+        rs.has_view = true;
+    }
+    r.finish();
+    return rs;
+}
+
+OutputSpec read_output(JsonReader& r) {
+    OutputSpec o;
+    o.frames = r.boolean_or("frames", o.frames);
+    o.video = r.boolean_or("video", o.video);
+    o.particles = r.boolean_or("particles", o.particles);
+    r.finish();
+    return o;
+}
+
+SceneSpec read_scene(const json& doc, const std::string& source) {
+    JsonReader top(JsonValue(doc, source, ""));
+    SceneSpec s;
+    s.source = source;
+    std::string stem = std::filesystem::path(source).stem().string();
+    s.name = top.string_or("name", stem.empty() ? "scene" : stem);
+    if (s.name.empty()) top.fail_expected("name", "a non-empty string");
+    s.description = top.string_or("description", "");
+
+    // dimension, domain and d0 first: the other sections are checked against them
+    s.dimension = read_dimension(top);
+    const int dim = s.dimension;
+    JsonReader domain = top.object("domain");
+    s.domain = read_box(domain, dim);
+    domain.finish();
+    s.d0 = top.number("d0", NumberRange::positive());
+
+    for (JsonReader& r : top.objects("fluid", /*allow_empty=*/false)) {
+        s.fluid.push_back(read_fluid(r, s));
+    }
+    for (JsonReader& r : top.objects_or_empty("walls")) s.walls.push_back(read_wall(r, s));
+    if (std::optional<JsonReader> r = top.optional_object("physics")) {
+        s.physics = read_physics(*r, dim);
+    }
+    if (std::optional<JsonReader> r = top.optional_object("method")) {
+        s.method = read_method(*r, dim);
+    }
+    JsonReader time = top.object("time");
+    s.time = read_time(time);
+    if (std::optional<JsonReader> r = top.optional_object("solver")) s.solver = read_solver(*r);
+    s.probes = read_probes(top.objects_or_empty("probes"), s);
+    if (std::optional<JsonReader> r = top.optional_object("render")) {
+        s.render = read_render(*r, dim);
+    }
+    if (std::optional<JsonReader> r = top.optional_object("output")) s.output = read_output(*r);
+    top.finish();
+    return s;
+}
+
+// ---- overrides ----------------------------------------------------------------------------------
+
+struct Override {
+    std::string text;     // as given, "a.b.0.c=value"
+    std::string pointer;  // of the value it sets, "/a/b/0/c"
+};
+
+[[noreturn]] void fail_override(const std::string& text, const std::string& pointer,
+                                const std::string& message) {
+    throw InputError("--set", pointer, "override '" + text + "': " + message);
+}
+
+// sets one "dotted.path=value" in doc; returns the pointer of the value it set
+std::string apply_override(json& doc, const std::string& text) {
+    const std::size_t eq = text.find('=');
+    if (eq == std::string::npos || eq == 0) {
+        fail_override(text, "", "malformed, expected 'dotted.path=value' (e.g. 'time.end=2.5')");
+    }
+    std::vector<std::string> path;
+    std::stringstream parts(text.substr(0, eq));
+    for (std::string part; std::getline(parts, part, '.');) path.push_back(part);
+    if (text[eq - 1] == '.') path.emplace_back();
+    for (const std::string& part : path) {
+        if (part.empty()) fail_override(text, "", "malformed, empty path segment");
+    }
+
+    // the value is JSON if it parses, else the text itself ("name=dam_break" needs no quotes)
+    const std::string value_text = text.substr(eq + 1);
+    json value = json::parse(value_text, nullptr, /*allow_exceptions=*/false);
+    if (value.is_discarded()) value = value_text;
+
+    json* node = &doc;
+    std::string pointer;
+    for (const std::string& part : path) {
+        if (node->is_null()) *node = json::object();  // a key created by the previous segment
+        if (node->is_object()) {
+            node = &(*node)[part];
+            pointer = pointer_append(pointer, part);
+        } else if (node->is_array()) {
+            const bool digits = part.find_first_not_of("0123456789") == std::string::npos;
+            if (!digits || part.size() > 9) {
+                fail_override(text, pointer, "expected an array index, got '" + part + "'");
+            }
+            const std::size_t index = std::stoul(part);
+            if (index >= node->size()) {
+                fail_override(text, pointer,
+                              "index " + part + " is past the end of the array (" +
+                                  std::to_string(node->size()) +
+                                  (node->size() == 1 ? " entry)" : " entries)"));
+            }
+            node = &(*node)[index];
+            pointer = pointer_append(pointer, index);
+        } else {
+            fail_override(text, pointer,
+                          "cannot set '" + part + "' inside " + brief_json(*node) +
+                              ", which is neither an object nor an array");
+        }
+    }
+    *node = std::move(value);
+    return pointer;
+}
+
+// true if `pointer` is `prefix` or lies below it
+bool within(const std::string& pointer, const std::string& prefix) {
+    return pointer.compare(0, prefix.size(), prefix) == 0 &&
+           (pointer.size() == prefix.size() || pointer[prefix.size()] == '/');
+}
+
+}  // namespace
+
+SceneSpec parse_scene_text(const std::string& text, const std::string& source,
+                           const std::vector<std::string>& overrides) {
+    json doc = parse_json(text, source);
+    std::vector<Override> applied;
+    for (const std::string& o : overrides) applied.push_back({o, apply_override(doc, o)});
+    try {
+        return read_scene(doc, source);
+    } catch (const InputError& e) {
+        // say so when the offending value came from the command line rather than the file
+        for (auto it = applied.rbegin(); it != applied.rend(); ++it) {
+            if (!e.pointer().empty() && within(e.pointer(), it->pointer)) {
+                const std::string prefix = e.file() + ": " + e.pointer() + ": ";
+                const std::string message = std::string(e.what()).substr(prefix.size());
+                throw InputError(e.file(), e.pointer(),
+                                 message + " (set by --set '" + it->text + "')");
+            }
+        }
+        throw;
+    }
+}
+
+SceneSpec load_scene(const std::string& path, const std::vector<std::string>& overrides) {
+    std::error_code ec;
+    if (!std::filesystem::exists(path, ec)) {
+        throw InputError(path, "", "cannot open scene file: no such file");
+    }
+    if (std::filesystem::is_directory(path, ec)) {
+        throw InputError(path, "", "cannot open scene file: it is a directory");
+    }
+    std::ifstream in(path, std::ios::binary);
+    if (!in)
+        throw InputError(path, "", std::string("cannot open scene file: ") + std::strerror(errno));
+    std::ostringstream text;
+    text << in.rdbuf();
+    if (in.bad()) throw InputError(path, "", "cannot read scene file");
+    return parse_scene_text(text.str(), path, overrides);
+}
+
+}  // namespace isph

@@ -1,0 +1,110 @@
+#pragma once
+// SPH operators of section 2.2 as small pure functions of one particle i over its neighbour row.
+// They are gather-only: particle i reads its neighbours and its result is written to index i by
+// the caller. V = m/rho_ref is the particle volume (d0^D for every particle).
+#include <span>
+
+#include <Eigen/LU>
+
+#include "neighbour_grid.hpp"
+#include "types.hpp"
+
+namespace isph::sph {
+
+/// Summation density, eq. (2.8): rho_i = sum_j m_j W_ij (self included).
+template <int D>
+Real density(Index i, const NeighbourList<D>& nb, std::span<const Real> m, Real W0) {
+    Real rho = m[i] * W0;
+    for (Index k = nb.begin(i); k < nb.end(i); ++k) rho += m[nb.j[k]] * nb.pair[k].W;
+    return rho;
+}
+
+/// Position divergence div r_i = -sum_j V_j r_ij . grad W_ij: D in the interior, smaller on a
+/// truncated support; the free-surface criterion of Lee et al. (2008).
+template <int D>
+Real position_divergence(Index i, const NeighbourList<D>& nb, Real V) {
+    Real s = 0;
+    for (Index k = nb.begin(i); k < nb.end(i); ++k) s -= nb.pair[k].r * nb.pair[k].dW;
+    return V * s;
+}
+
+/// Kernel moment B_i = sum_j V_j (r_j - r_i) (x) grad W_ij (identity on a full support).
+template <int D>
+Mat<D> kernel_moment(Index i, const NeighbourList<D>& nb, Real V) {
+    Mat<D> B = Mat<D>::Zero();
+    for (Index k = nb.begin(i); k < nb.end(i); ++k) {
+        const Pair<D>& q = nb.pair[k];
+        B.noalias() -= (q.r_ij * (V * q.dW / q.r)) * q.r_ij.transpose();
+    }
+    return B;
+}
+
+/// Gradient correction L_i = B_i^-1 (Randles & Libersky 1996; Bonet & Lok 1999). Where the
+/// support is too sparse for B to be inverted reliably (a splash), the plain kernel is used.
+template <int D>
+Mat<D> gradient_correction(const Mat<D>& B) {
+    const Real det = B.determinant();
+    const Real min_det = D == 2 ? 0.05 : 0.01;
+    if (!(det > min_det)) return Mat<D>::Identity();
+    return B.inverse();
+}
+
+/// Velocity divergence, eq. (2.13) with V_j = m_j / rho_i: sum_j V_j (u_j - u_i) . grad W_ij.
+/// `u_of(j, k)` gives the velocity neighbour j shows to i (a wall may show a mirrored value).
+template <int D, class UOf>
+Real velocity_divergence(Index i, const NeighbourList<D>& nb, Real V, const Vec<D>& u_i,
+                         UOf&& u_of) {
+    Real s = 0;
+    for (Index k = nb.begin(i); k < nb.end(i); ++k) {
+        const Pair<D>& q = nb.pair[k];
+        s += (u_of(nb.j[k], k) - u_i).dot(q.r_ij) * (q.dW / q.r);
+    }
+    return V * s;
+}
+
+/// Viscous term nu lap(u), eq. (2.15): 2 nu sum_j V_j (r_ij . grad W_ij)/(r_ij^2 + eta^2) u_ij.
+template <int D>
+Vec<D> viscous_laplacian(Index i, const NeighbourList<D>& nb, Real V, Real nu, Real eta2,
+                         std::span<const Vec<D>> u) {
+    Vec<D> s = Vec<D>::Zero();
+    for (Index k = nb.begin(i); k < nb.end(i); ++k) {
+        const Pair<D>& q = nb.pair[k];
+        s += (q.r * q.dW / (q.r * q.r + eta2)) * (u[i] - u[nb.j[k]]);
+    }
+    return (2.0 * nu * V) * s;
+}
+
+/// Laplacian weight of eq. (2.16) for div(1/rho grad P): lap_i = sum_j K_ij (P_j - P_i), with
+/// K_ij = 2 V_j (2 / (rho_i + rho_j)) |dW/dr| r / (r^2 + eta^2) > 0, symmetric in i, j.
+inline Real laplacian_weight(Real V, Real rho_i, Real rho_j, Real r, Real dW, Real eta2) {
+    return 2.0 * V * (2.0 / (rho_i + rho_j)) * (-dW) * r / (r * r + eta2);
+}
+
+/// Pressure gradient, eq. (2.12) as written: rho_i sum_j m_j (P_j/rho_j^2 + P_i/rho_i^2) grad W.
+template <int D, class POf>
+Vec<D> pressure_gradient_symmetric(Index i, const NeighbourList<D>& nb, std::span<const Real> m,
+                                   std::span<const Real> rho, Real P_i, POf&& p_of) {
+    Vec<D> s = Vec<D>::Zero();
+    const Real a = P_i / (rho[i] * rho[i]);
+    for (Index k = nb.begin(i); k < nb.end(i); ++k) {
+        const Index j = nb.j[k];
+        const Pair<D>& q = nb.pair[k];
+        s += (m[j] * (p_of(j, k) / (rho[j] * rho[j]) + a) * q.dW / q.r) * q.r_ij;
+    }
+    return rho[i] * s;
+}
+
+/// Corrected difference gradient: L_i sum_j V_j (P_j - P_i) grad W_ij; exact for linear P on
+/// any support, so it stays consistent at and near the free surface.
+template <int D, class POf>
+Vec<D> pressure_gradient_corrected(Index i, const NeighbourList<D>& nb, Real V, const Mat<D>& L,
+                                   Real P_i, POf&& p_of) {
+    Vec<D> s = Vec<D>::Zero();
+    for (Index k = nb.begin(i); k < nb.end(i); ++k) {
+        const Pair<D>& q = nb.pair[k];
+        s += ((p_of(nb.j[k], k) - P_i) * q.dW / q.r) * q.r_ij;
+    }
+    return L * (V * s);
+}
+
+}  // namespace isph::sph

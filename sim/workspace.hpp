@@ -1,0 +1,28 @@
+#pragma once
+// StepWorkspace<D>: scratch of one time step, reused between steps to keep allocations; never
+// part of the state (everything here is recomputed from SimState).
+#include <cstdint>
+#include <vector>
+
+#include "neighbour_grid.hpp"
+#include "pressure_poisson.hpp"
+
+namespace isph {
+
+template <int D>
+struct StepWorkspace {
+    CellGrid<D> grid;
+    NeighbourList<D> nbrs;
+    std::vector<Real> rho;                // summation density, eq. (2.8) [kg/m^3] (n)
+    std::vector<Real> div_r;              // position divergence [-] (n)
+    std::vector<std::uint8_t> surface;    // 1: free-surface particle, P = 0 (n)
+    std::vector<std::uint8_t> near_surface;  // 1: a free-surface particle within 2h (n)
+    std::vector<Mat<D>> L;                // gradient correction B^-1 (n)
+    std::vector<Vec<D>> u_star;           // intermediate velocity, eq. (2.15) [m/s] (n)
+    std::vector<Real> div_u;              // div u*, eq. (2.13) [1/s] (n)
+    PpeSystem ppe;                        // eq. (2.3) assembled
+    std::vector<Real> p_rows;             // PPE solution in row order (rows)
+    std::vector<Vec<D>> shift;            // particle shifting displacement [m] (n)
+};
+
+}  // namespace isph
