@@ -1,7 +1,8 @@
 #pragma once
 // Quintic spline kernel, eq. (2.11) (Morris, Fox & Zhu 1997), support radius 3h.
-// alpha_d = 1/(120 h), 7/(478 pi h^2), 3/(359 pi h^3) in 1D/2D/3D. (The paper prints 120/h for
-// 1D; the normalisation test shows 1/(120 h) is the value that integrates to one.)
+// alpha_d = 1/(120 h), 7/(478 pi h^2), 1/(120 pi h^3) in 1D/2D/3D. The paper prints 120/h for 1D
+// and 3/(359 pi h^3) for 3D; the normalisation test shows that 1/(120 h) and 1/(120 pi h^3) are
+// the values that integrate to one (3/359 is 0.28% too large).
 #include <cmath>
 #include <numbers>
 
@@ -16,7 +17,7 @@ struct QuinticKernel {
     static constexpr Real norm_unit() {
         if constexpr (D == 1) return 1.0 / 120.0;
         else if constexpr (D == 2) return 7.0 / (478.0 * std::numbers::pi);
-        else return 3.0 / (359.0 * std::numbers::pi);
+        else return 1.0 / (120.0 * std::numbers::pi);
     }
     Real alpha_d() const { return norm_unit() / std::pow(h, D); }
     Real support() const { return 3.0 * h; }

@@ -1,5 +1,6 @@
 #include "particle_shifting.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "parallel.hpp"
@@ -39,11 +40,14 @@ void particle_shifting(const Params<D>& prm, const Particles<D>& pa, const Neigh
                 dr -= dr.dot(e) * e;
             }
         }
-        // never shift towards a wall: that motion is the pressure's job (no-penetration)
+        // shifting may bring a particle towards a wall only down to 3/4 d0 from the nearest wall
+        // particle's layer (the lattice distance is d0): keeping fluid out of walls is the
+        // pressure's job, and a shift into the wall is what lets thin jets sink into it
         if (wall >= 0) {
             const Vec<D>& nw = pa.n_wall[wall];
-            const Real into = dr.dot(nw);
-            if (into < 0) dr -= into * nw;
+            const Real into = -dr.dot(nw);
+            const Real allowed = std::max<Real>(0.0, (pa.x[i] - pa.x[wall]).dot(nw) - 0.75 * prm.d0);
+            if (into > allowed) dr += (into - allowed) * nw;
         }
         const Real len = dr.norm();
         if (len > cap) dr *= cap / len;

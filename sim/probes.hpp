@@ -1,0 +1,34 @@
+#pragma once
+// Probes: scalar observables sampled from the fluid particles at output times (pressure at a
+// point, free-surface height at a gauge, surge front). Pure functions of the particle state;
+// an observable that the fluid cannot define right now (no fluid nearby) is empty, never NaN.
+// y is the vertical axis in 2D and 3D (see docs/scenes.md).
+#include <optional>
+
+#include "kernel_quintic.hpp"
+#include "particles.hpp"
+
+namespace isph {
+
+/// Pressure at `at` [Pa]: Shepard (normalised kernel) average of the fluid particles'
+/// pressures, sum_j P_j W(|at - x_j|) / sum_j W(|at - x_j|), over fluid within the support 3h.
+/// Empty when no fluid particle is within 3h of `at`.
+template <int D>
+std::optional<Real> pressure_at(const Particles<D>& pa, const Vec<D>& at,
+                                const QuinticKernel<D>& kernel);
+
+/// Free-surface height at the gauge x = `x` [m]: the highest centre y of the fluid particles with
+/// |x_i - x| <= d0, plus d0/2 (the centre lies half a spacing below the surface it represents).
+/// In 3D the gauge is the plane x = `x` (all z). Empty when no fluid particle is that close.
+template <int D>
+std::optional<Real> surface_height(const Particles<D>& pa, Real x, Real d0);
+
+/// Surge-front position [m]: the largest x of the fluid particles that have at least
+/// kFrontMinNeighbours other fluid particles within 1.5 d0 (so isolated drops and spray ahead of
+/// the front are ignored), plus d0/2. Empty when no fluid particle qualifies.
+template <int D>
+std::optional<Real> surge_front(const Particles<D>& pa, Real d0);
+
+inline constexpr int kFrontMinNeighbours = 3;
+
+}  // namespace isph

@@ -1,0 +1,55 @@
+#pragma once
+// Test helper: load a scene file from scenes/ with overrides and step it in-process.
+#include <omp.h>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "isph_step.hpp"
+#include "scene/scene_builder.hpp"
+#include "scene/scene_loader.hpp"
+
+namespace isph::test {
+
+struct Run2 {
+    SceneSpec spec;
+    Params<2> prm;
+    SimState<2> s;
+    StepWorkspace<2> ws;
+    long long ppe_iterations = 0;
+    Real closest_pair = 1e300;  // minimum over all steps [m]
+
+    explicit Run2(const std::string& scene, const std::vector<std::string>& overrides = {})
+        : spec(load_scene(std::string(ISPH_SOURCE_DIR) + "/scenes/" + scene, overrides)),
+          prm(make_params<2>(spec)),
+          s(make_initial_state<2>(spec, prm)) {
+        initialise<2>(prm, s, ws);
+    }
+    /// Steps to t (landing on it exactly).
+    void run_to(Real t) {
+        while (s.time < t) {
+            const StepReport r = advance<2>(prm, s, ws, t);
+            ppe_iterations += r.ppe.iterations;
+            closest_pair = std::min(closest_pair, r.closest_pair);
+        }
+    }
+};
+
+/// FNV-1a over the bits of positions, velocities and pressures.
+template <int D>
+std::uint64_t state_hash(const SimState<D>& s) {
+    std::uint64_t h = 1469598103934665603ULL;
+    auto mix = [&](const void* p, std::size_t n) {
+        const unsigned char* c = static_cast<const unsigned char*>(p);
+        for (std::size_t i = 0; i < n; ++i) { h ^= c[i]; h *= 1099511628211ULL; }
+    };
+    const Particles<D>& pa = s.particles;
+    mix(pa.x.data(), pa.x.size() * sizeof(Vec<D>));
+    mix(pa.u.data(), pa.u.size() * sizeof(Vec<D>));
+    mix(pa.p.data(), pa.p.size() * sizeof(Real));
+    mix(&s.time, sizeof(s.time));
+    return h;
+}
+
+}  // namespace isph::test
