@@ -1,1 +1,4 @@
 # Benchmarks: not unit tests; run them with scripts/bench.sh.
+add_executable(isph-bench isph_bench.cpp)
+target_link_libraries(isph-bench PRIVATE isph_sim)
+set_target_properties(isph-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -79,6 +79,32 @@ void pressure_gradient(const Params<D>& prm, const Particles<D>& pa, const StepW
     });
 }
 
+// corrected gradient over fluid and solid neighbours only (walls left out of both the sum and
+// the kernel moment); where the fluid side is too thin for the correction, the plain kernel sum
+template <int D>
+void fluid_side_gradient(const Params<D>& prm, const Particles<D>& pa, const StepWorkspace<D>& ws,
+                         std::span<Vec<D>> grad) {
+    const Index n = static_cast<Index>(pa.size());
+    const NeighbourList<D>& nb = ws.nbrs;
+    for_each_index(n, [&](Index i) {
+        if (pa.kind[i] == Kind::Wall) return;
+        bool touches_wall = false;
+        for (Index k = nb.begin(i); k < nb.end(i) && !touches_wall; ++k)
+            touches_wall = pa.kind[nb.j[k]] == Kind::Wall;
+        if (!touches_wall) return;  // same as the full gradient
+        Mat<D> B = Mat<D>::Zero();
+        Vec<D> sum = Vec<D>::Zero();
+        for (Index k = nb.begin(i); k < nb.end(i); ++k) {
+            const Index j = nb.j[k];
+            if (pa.kind[j] == Kind::Wall) continue;
+            const Pair<D>& q = nb.pair[k];
+            B.noalias() -= (q.r_ij * (prm.volume * q.dW_r)) * q.r_ij.transpose();
+            sum += ((pa.p[j] - pa.p[i]) * q.dW_r) * q.r_ij;
+        }
+        grad[i] = sph::gradient_correction<D>(B) * (prm.volume * sum);
+    });
+}
+
 // neighbours, summation density, position divergence, gradient correction
 template <int D>
 void particle_geometry(const Params<D>& prm, const Particles<D>& pa, StepWorkspace<D>& ws) {
@@ -201,6 +227,12 @@ StepReport advance(const Params<D>& prm, SimState<D>& s, StepWorkspace<D>& ws, R
             if (pa.kind[i] == Kind::Wall) return;
             pa.u[i] = ws.u_star[i] - (dt / pa.rho_ref[i]) * grad[i];
         });
+        // the lagged gradient (tangential wall term and Laplacian consistency of the next step)
+        // is taken from the fluid side alone: through the walls' mirror values a gradient would
+        // otherwise feed on its own lagged value, and a thin jet along a wall can run away
+        if (mirror) {
+            fluid_side_gradient<D>(prm, pa, ws, grad);
+        }
         s.grad_p.swap(grad);
     }
     rep.times.correction = since(t0);

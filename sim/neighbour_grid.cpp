@@ -94,7 +94,8 @@ void build_neighbours(std::span<const Vec<D>> x, const QuinticKernel<D>& kernel,
         Index k = nbrs.offset[i];
         visit(i, [&](Index j, const Vec<D>& rij, Real r) {
             nbrs.j[k] = j;
-            nbrs.pair[k] = Pair<D>{rij, r, kernel.W(r), kernel.dW(r)};
+            const Real dW = kernel.dW(r);
+            nbrs.pair[k] = Pair<D>{rij, r, kernel.W(r), dW, r > 0 ? dW / r : 0.0};
             ++k;
         });
         // insertion order follows cells; sort the row by j (rows are short)

@@ -16,8 +16,9 @@ struct Pair {
     Real r;       // |r_ij| [m]
     Real W;       // W(r) [1/m^D]
     Real dW;      // dW/dr [1/m^(D+1)], <= 0
+    Real dW_r;    // dW/dr / r [1/m^(D+2)]; 0 for coincident particles (r = 0), never NaN
     /// grad_i W_ij = dW/dr r_ij / r
-    Vec<D> grad_W() const { return r > 0 ? Vec<D>(r_ij * (dW / r)) : Vec<D>(Vec<D>::Zero()); }
+    Vec<D> grad_W() const { return r_ij * dW_r; }
 };
 
 template <int D>

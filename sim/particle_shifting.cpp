@@ -27,7 +27,7 @@ void particle_shifting(const Params<D>& prm, const Particles<D>& pa, const Neigh
         for (Index k = nb.begin(i); k < nb.end(i); ++k) {
             const Pair<D>& q = nb.pair[k];
             const Real w = q.W / W_d0;
-            const Vec<D> gW = q.r_ij * (q.dW / q.r);
+            const Vec<D> gW = q.r_ij * (q.dW_r);
             gradC += (1.0 + kR * w * w * w * w) * gW;
             normal += gW;
             if (pa.kind[nb.j[k]] == Kind::Wall && q.r < wall_r) { wall = nb.j[k]; wall_r = q.r; }

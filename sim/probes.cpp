@@ -93,8 +93,8 @@ int count_fluid_neighbours(const Particles<D>& pa, const FluidCells<D>& g, Index
         for (int d = 0; d < D; ++d) inside = inside && cc[d] >= 0 && cc[d] < g.dims[d];
         if (inside) {
             const std::int64_t k = g.key(cc);
-            auto it = std::lower_bound(g.sorted.begin(), g.sorted.end(),
-                                       std::make_pair(k, Index{-1}));
+            auto it =
+                std::lower_bound(g.sorted.begin(), g.sorted.end(), std::make_pair(k, Index{-1}));
             for (; it != g.sorted.end() && it->first == k; ++it) {
                 const Index j = it->second;
                 if (j != i && (pa.x[j] - pa.x[i]).norm() <= radius && ++count >= enough)

@@ -34,7 +34,7 @@ Mat<D> kernel_moment(Index i, const NeighbourList<D>& nb, Real V) {
     Mat<D> B = Mat<D>::Zero();
     for (Index k = nb.begin(i); k < nb.end(i); ++k) {
         const Pair<D>& q = nb.pair[k];
-        B.noalias() -= (q.r_ij * (V * q.dW / q.r)) * q.r_ij.transpose();
+        B.noalias() -= (q.r_ij * (V * q.dW_r)) * q.r_ij.transpose();
     }
     return B;
 }
@@ -57,7 +57,7 @@ Real velocity_divergence(Index i, const NeighbourList<D>& nb, Real V, const Vec<
     Real s = 0;
     for (Index k = nb.begin(i); k < nb.end(i); ++k) {
         const Pair<D>& q = nb.pair[k];
-        s += (u_of(nb.j[k], k) - u_i).dot(q.r_ij) * (q.dW / q.r);
+        s += (u_of(nb.j[k], k) - u_i).dot(q.r_ij) * (q.dW_r);
     }
     return V * s;
 }
@@ -89,7 +89,7 @@ Vec<D> pressure_gradient_symmetric(Index i, const NeighbourList<D>& nb, std::spa
     for (Index k = nb.begin(i); k < nb.end(i); ++k) {
         const Index j = nb.j[k];
         const Pair<D>& q = nb.pair[k];
-        s += (m[j] * (p_of(j, k) / (rho[j] * rho[j]) + a) * q.dW / q.r) * q.r_ij;
+        s += (m[j] * (p_of(j, k) / (rho[j] * rho[j]) + a) * q.dW_r) * q.r_ij;
     }
     return rho[i] * s;
 }
@@ -102,7 +102,7 @@ Vec<D> pressure_gradient_corrected(Index i, const NeighbourList<D>& nb, Real V, 
     Vec<D> s = Vec<D>::Zero();
     for (Index k = nb.begin(i); k < nb.end(i); ++k) {
         const Pair<D>& q = nb.pair[k];
-        s += ((p_of(nb.j[k], k) - P_i) * q.dW / q.r) * q.r_ij;
+        s += ((p_of(nb.j[k], k) - P_i) * q.dW_r) * q.r_ij;
     }
     return L * (V * s);
 }

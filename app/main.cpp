@@ -1,0 +1,165 @@
+// isph-render: parse and check the flags, load the scene, run it, map errors to exit codes.
+// The only place in the project that exits.
+//   0  done
+//   1  internal error (a bug: please report it with the command line)
+//   2  bad input: scene file (InputError), output not writable (OutputError), bad flags
+//   3  numerical failure (SimulationDiverged), with the diagnosis and the command to reproduce
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "app/run.hpp"
+#include "render/output_error.hpp"
+#include "render/video_writer.hpp"
+#include "sim/diagnostics.hpp"
+#include "sim/scene/scene_loader.hpp"
+
+namespace {
+
+constexpr int kExitDone = 0, kExitInternal = 1, kExitBadInput = 2, kExitDiverged = 3;
+
+// argv as one line a POSIX shell reads back as the same words
+std::string shell_line(int argc, char** argv) {
+    std::string line;
+    for (int i = 0; i < argc; ++i) {
+        const std::string a = argv[i];
+        const bool plain = !a.empty() && a.find_first_not_of(
+                                             "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz"
+                                             "0123456789_-./=:,+@%") == std::string::npos;
+        if (i > 0) line += ' ';
+        if (plain) {
+            line += a;
+            continue;
+        }
+        line += '\'';
+        for (char c : a) line += c == '\'' ? std::string("'\\''") : std::string(1, c);
+        line += '\'';
+    }
+    return line;
+}
+
+// flag value checks with messages in the project's "expected ..., got ..." form
+const CLI::Validator kPositiveSeconds(
+    [](std::string& v) -> std::string {
+        try {
+            std::size_t used = 0;
+            const double t = std::stod(v, &used);
+            if (used == v.size() && std::isfinite(t) && t > 0) return {};
+        } catch (const std::exception&) {
+        }
+        return "expected a number of seconds > 0, got '" + v + "'";
+    },
+    "T > 0");
+const CLI::Validator kThreadCount(
+    [](std::string& v) -> std::string {
+        try {
+            std::size_t used = 0;
+            const long n = std::stol(v, &used);
+            if (used == v.size() && n >= 1 && n <= 4096) return {};
+        } catch (const std::exception&) {
+        }
+        return "expected an integer in [1, 4096], got '" + v + "'";
+    },
+    "N >= 1");
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    CLI::App app{
+        "isph-render: incompressible SPH simulation of free-surface flow, rendered to PNG "
+        "frames, an MP4 video, VTK particle files and probe time series.",
+        "isph-render"};
+    app.set_version_flag("--version", std::string("isph-render ") + ISPH_VERSION);
+    app.footer(
+        "Exit codes: 0 done, 2 bad input (scene, flags, output directory), 3 numerical failure, "
+        "1 internal error.\nScene format: docs/scenes.md.");
+
+    std::string scene_path, out_dir;
+    double end_time = 0;
+    int threads = 0;
+    std::vector<std::string> overrides;
+    bool no_video = false, quiet = false, print_hash = false;
+    app.add_option("SCENE.json", scene_path, "Scene file (JSON)")->required()->type_name("FILE");
+    app.add_option("--out", out_dir, "Output directory (default: output/<scene-name>)")
+        ->type_name("DIR");
+    CLI::Option* end_opt =
+        app.add_option("--end-time", end_time,
+                       "Simulate until T seconds instead of the scene's time.end")
+            ->type_name("T")
+            ->check(kPositiveSeconds);
+    app.add_option("--threads", threads,
+                   "OpenMP threads (default: OMP_NUM_THREADS or all cores); results are "
+                   "identical for any count")
+        ->type_name("N")
+        ->check(kThreadCount);
+    app.add_option("--set", overrides,
+                   "Override a scene value before validation, e.g. --set physics.nu=1e-5 "
+                   "(repeatable)")
+        ->type_name("json.path=value")
+        ->allow_extra_args(false)  // one value per --set, so the scene path is never taken
+        ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+    app.add_flag("--no-video", no_video, "Do not write the MP4 video");
+    app.add_flag("--quiet", quiet, "No progress bar and no summary on stderr");
+    app.add_flag("--print-hash", print_hash,
+                 "Print the hash of the last rendered frame's pixels on stdout");
+
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForVersion& e) {
+        return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        std::cerr << "isph-render: " << e.what() << "\nRun 'isph-render --help' for the usage.\n";
+        return kExitBadInput;
+    }
+
+    const std::string command = shell_line(argc, argv);
+    std::string resolved_out = out_dir;
+    try {
+        isph::render::quiet_libav_logging();
+        const isph::SceneSpec spec = isph::load_scene(scene_path, overrides);
+        if (resolved_out.empty()) resolved_out = isph::default_out_dir(spec);
+
+        isph::RunOptions opt;
+        opt.out_dir = resolved_out;
+        if (end_opt->count() > 0) opt.end_time = end_time;
+        opt.threads = threads;
+        opt.no_video = no_video;
+        opt.quiet = quiet;
+        opt.want_hash = print_hash;
+        opt.command_line = command;
+        const isph::RunSummary sum = isph::run(spec, opt);
+
+        if (print_hash) std::cout << sum.final_image_hash << std::endl;
+        if (!quiet)
+            std::fprintf(stderr,
+                         "isph-render: %s: %d frames, %lld steps to t = %g s in %.1f s; "
+                         "output in %s\n",
+                         spec.name.c_str(), sum.frames, sum.steps, sum.simulated_time,
+                         sum.wall_time, sum.out_dir.c_str());
+        return kExitDone;
+    } catch (const isph::InputError& e) {
+        std::cerr << "isph-render: " << e.what() << "\n";
+        return kExitBadInput;
+    } catch (const isph::render::OutputError& e) {
+        std::cerr << "isph-render: cannot write output: " << e.what() << "\n";
+        return kExitBadInput;
+    } catch (const isph::SimulationDiverged& e) {
+        std::cerr << "isph-render: numerical failure at step " << e.step() << ", t = " << e.time()
+                  << " s:\n  " << e.what() << "\n"
+                  << "  The frames, video and particle files up to the last output time are in "
+                  << resolved_out << "; run.json there has \"status\": \"diverged\".\n"
+                  << "  Reproduce (the result is the same for any --threads) with:\n    " << command
+                  << "\n";
+        return kExitDiverged;
+    } catch (const std::exception& e) {
+        std::cerr << "isph-render: internal error: " << e.what()
+                  << "\n  Please report it with the command line:\n    " << command << "\n";
+        return kExitInternal;
+    }
+}

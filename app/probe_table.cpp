@@ -1,0 +1,44 @@
+#include "probe_table.hpp"
+
+#include <stdexcept>
+
+#include "app/atomic_write.hpp"
+#include "sim/probes.hpp"
+#include "sim/scene/scene_builder.hpp"
+
+namespace isph {
+
+template <int D>
+std::optional<double> sample_probe(const ProbeSpec& probe, const Params<D>& prm,
+                                   const Particles<D>& pa) {
+    if (probe.type == "pressure") return pressure_at<D>(pa, to_vec<D>(probe.at), prm.kernel);
+    if (probe.type == "surface_height") return surface_height<D>(pa, probe.x, prm.d0);
+    if (probe.type == "front") return surge_front<D>(pa, prm.d0);
+    throw std::invalid_argument("unknown probe type '" + probe.type + "'");
+}
+
+std::string probe_unit(const ProbeSpec& probe) { return probe.type == "pressure" ? "Pa" : "m"; }
+
+std::string ProbeTable::csv() const {
+    std::string out = "time [s]";
+    for (const ProbeSpec& p : probes_) out += "," + p.name + " [" + probe_unit(p) + "]";
+    out += "\n";
+    for (const Row& r : rows_) {
+        out += shortest(r.time);
+        for (const std::optional<double>& v : r.values) {
+            out += ",";
+            if (v) out += shortest(*v);
+        }
+        out += "\n";
+    }
+    return out;
+}
+
+void ProbeTable::write(const std::string& path) const { write_file_atomically(path, csv()); }
+
+template std::optional<double> sample_probe<2>(const ProbeSpec&, const Params<2>&,
+                                               const Particles<2>&);
+template std::optional<double> sample_probe<3>(const ProbeSpec&, const Params<3>&,
+                                               const Particles<3>&);
+
+}  // namespace isph

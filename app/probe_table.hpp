@@ -1,0 +1,53 @@
+#pragma once
+// The probes of a scene sampled at output times, kept as a table and written as probes.csv:
+// a header "time [s],<name> [<unit>],..." and one row per output time. A probe that has no value
+// at a time (no fluid near it) leaves its cell empty, so the file never holds NaN.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sim/params.hpp"
+#include "sim/particles.hpp"
+#include "sim/scene/scene_spec.hpp"
+
+namespace isph {
+
+/// Value of one probe of the scene on the current particles (see sim/probes.hpp).
+template <int D>
+std::optional<double> sample_probe(const ProbeSpec& probe, const Params<D>& prm,
+                                   const Particles<D>& pa);
+
+/// Unit of a probe's values: "Pa" for "pressure", "m" for "surface_height" and "front".
+std::string probe_unit(const ProbeSpec& probe);
+
+class ProbeTable {
+   public:
+    explicit ProbeTable(std::vector<ProbeSpec> probes) : probes_(std::move(probes)) {}
+
+    /// Samples every probe at the state's time and appends the row.
+    template <int D>
+    void sample(double time, const Params<D>& prm, const Particles<D>& pa) {
+        Row row{time, {}};
+        for (const ProbeSpec& p : probes_) row.values.push_back(sample_probe(p, prm, pa));
+        rows_.push_back(std::move(row));
+    }
+
+    /// The CSV text of all rows so far (values in shortest round-trip form).
+    std::string csv() const;
+
+    /// Rewrites `path` with csv(), atomically. Throws render::OutputError.
+    void write(const std::string& path) const;
+
+    bool empty() const { return probes_.empty(); }
+    std::size_t rows() const { return rows_.size(); }
+
+   private:
+    struct Row {
+        double time;
+        std::vector<std::optional<double>> values;
+    };
+    std::vector<ProbeSpec> probes_;
+    std::vector<Row> rows_;
+};
+
+}  // namespace isph

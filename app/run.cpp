@@ -1,0 +1,406 @@
+#include "run.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <limits>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <regex>
+#include <system_error>
+
+#include "app/atomic_write.hpp"
+#include "app/probe_table.hpp"
+#include "app/progress_bar.hpp"
+#include "app/vtk_writer.hpp"
+#include "render/atomic_file.hpp"
+#include "render/frame_builder.hpp"
+#include "render/gl_renderer.hpp"
+#include "render/image_hash.hpp"
+#include "render/output_error.hpp"
+#include "render/png_writer.hpp"
+#include "render/video_writer.hpp"
+#include "sim/diagnostics.hpp"
+#include "sim/isph_step.hpp"
+#include "sim/neighbour_grid.hpp"
+#include "sim/scene/scene_builder.hpp"
+#include "sim/sph_operators.hpp"
+
+namespace isph {
+
+namespace fs = std::filesystem;
+
+std::string default_out_dir(const SceneSpec& spec) {
+    return (fs::path("output") / spec.name).string();
+}
+
+std::vector<double> output_times(double end, double interval) {
+    std::vector<double> t;
+    // k * interval, not a running sum, so the times do not drift; an output within a
+    // millionth of an interval of the end is the end
+    for (long long k = 1;; ++k) {
+        const double tk = static_cast<double>(k) * interval;
+        if (tk >= end - 1e-6 * interval) {
+            t.push_back(end);
+            return t;
+        }
+        t.push_back(tk);
+    }
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) {
+    return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+// where everything goes, and which of it this run writes
+struct OutputLayout {
+    fs::path root;
+    bool frames = false, video = false, particles = false, probes = false;
+
+    fs::path frames_dir() const { return root / "frames"; }
+    fs::path particles_dir() const { return root / "particles"; }
+    std::string frame(int k) const {
+        return (frames_dir() / numbered("frame_", k, ".png")).string();
+    }
+    std::string vtp_relative(int k) const {
+        return (fs::path("particles") / numbered("particles_", k, ".vtp")).string();
+    }
+    std::string vtp(int k) const { return (root / vtp_relative(k)).string(); }
+    std::string pvd() const { return (root / "particles.pvd").string(); }
+    std::string probes_csv() const { return (root / "probes.csv").string(); }
+    std::string run_json() const { return (root / "run.json").string(); }
+    std::string video_file(const std::string& name) const {
+        return (root / (name + ".mp4")).string();
+    }
+
+    static std::string numbered(const char* stem, int k, const char* ext) {
+        char buf[64];
+        std::snprintf(buf, sizeof buf, "%s%05d%s", stem, k, ext);
+        return buf;
+    }
+};
+
+void make_dir(const fs::path& dir) {
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    if (ec)
+        throw render::OutputError(dir.string(),
+                                  "cannot create the output directory: " + ec.message());
+    if (!fs::is_directory(dir, ec))
+        throw render::OutputError(dir.string(),
+                                  "cannot create the output directory: not a directory");
+}
+
+// removes the numbered files of an earlier run (only names this driver writes)
+void remove_numbered(const fs::path& dir, const std::regex& pattern) {
+    std::error_code ec;
+    for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+        const std::string name = it->path().filename().string();
+        if (std::regex_match(name, pattern)) fs::remove(it->path(), ec);
+    }
+}
+
+// creates out_dir and its subfolders, checks that files can be created in it, and clears
+// the outputs of an earlier run; throws OutputError
+void prepare_output(const OutputLayout& out, const std::string& scene_name) {
+    make_dir(out.root);
+    {
+        render::detail::TempFile probe = render::detail::create_temp_beside(out.run_json());
+        std::fclose(probe.file);
+        std::remove(probe.tmp_path.c_str());
+    }
+    std::error_code ec;
+    for (const std::string& f :
+         {out.pvd(), out.probes_csv(), out.run_json(), out.video_file(scene_name)})
+        fs::remove(f, ec);
+    if (out.frames) make_dir(out.frames_dir());
+    if (out.particles) make_dir(out.particles_dir());
+    if (fs::is_directory(out.frames_dir(), ec))
+        remove_numbered(out.frames_dir(), std::regex(R"(frame_\d{5,}\.png)"));
+    if (fs::is_directory(out.particles_dir(), ec))
+        remove_numbered(out.particles_dir(), std::regex(R"(particles_(\d{5,}|diverged)\.vtp)"));
+}
+
+// wall time of the output stages [s]
+struct OutputTimes {
+    double render = 0, png = 0, video = 0, vtk = 0, probes = 0;
+    double total() const { return render + png + video + vtk + probes; }
+};
+
+// what the step reports add up to
+struct StepStats {
+    long long solves = 0;
+    long long iterations_sum = 0;
+    int iterations_max = 0;
+    double residual_max = 0;
+    double closest_min = std::numeric_limits<double>::infinity();         // [m]
+    double dt_min = std::numeric_limits<double>::infinity(), dt_max = 0;  // [s]
+    int last_iterations = 0;
+
+    void add(const StepReport& r) {
+        ++solves;
+        iterations_sum += r.ppe.iterations;
+        iterations_max = std::max(iterations_max, r.ppe.iterations);
+        residual_max = std::max(residual_max, static_cast<double>(r.ppe.relative_residual));
+        closest_min = std::min(closest_min, static_cast<double>(r.closest_pair));
+        dt_min = std::min(dt_min, static_cast<double>(r.dt));
+        dt_max = std::max(dt_max, static_cast<double>(r.dt));
+        last_iterations = r.ppe.iterations;
+    }
+};
+
+nlohmann::json finite_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nullptr; }
+
+template <int D>
+class Driver {
+   public:
+    Driver(const SceneSpec& spec, const RunOptions& opt)
+        : spec_(spec),
+          opt_(opt),
+          t_end_(opt.end_time.value_or(spec.time.end)),
+          times_(output_times(t_end_, spec.time.output_interval)),
+          prm_(make_params<D>(spec)),
+          state_(make_initial_state<D>(spec, prm_)),
+          probes_(spec.probes),
+          progress_(!opt.quiet, t_end_, static_cast<int>(times_.size()) + 1) {
+        prm_.t_end = t_end_;
+        out_.root = opt.out_dir.empty() ? fs::path(default_out_dir(spec)) : fs::path(opt.out_dir);
+        out_.frames = spec.output.frames;
+        out_.video = spec.output.video && !opt.no_video;
+        out_.particles = spec.output.particles;
+        out_.probes = !spec.probes.empty();
+        render_ = out_.frames || out_.video || opt.want_hash;
+    }
+
+    RunSummary run() {
+        const Clock::time_point start = Clock::now();
+        prepare_output(out_, spec_.name);
+        if (render_) {
+            settings_ = render::frame_settings(spec_);
+            renderer_ = std::make_unique<render::GlRenderer>(settings_.width, settings_.height);
+        }
+        if (out_.video)
+            video_ = std::make_unique<render::VideoWriter>(out_.video_file(spec_.name),
+                                                           renderer_->width(), renderer_->height(),
+                                                           spec_.render.fps);
+        initialise<D>(prm_, state_, ws_);
+        try {
+            write_outputs(0);
+            for (std::size_t k = 0; k < times_.size(); ++k) {
+                // advance() lands exactly on the output time
+                while (state_.time < times_[k]) {
+                    const StepReport r = advance<D>(prm_, state_, ws_, times_[k]);
+                    stats_.add(r);
+                    step_times_ += r.times;
+                    progress_.update(state_.time, state_.step, frames_ - 1, r.ppe.iterations);
+                }
+                write_outputs(static_cast<int>(k) + 1);
+            }
+        } catch (const SimulationDiverged& e) {
+            progress_.finish();
+            wall_ = seconds_since(start);
+            write_run_json("diverged", e.what(), finish_after_failure());
+            throw;
+        }
+        progress_.finish();
+        if (video_) {
+            const Clock::time_point t0 = Clock::now();
+            video_->close();
+            out_times_.video += seconds_since(t0);
+        }
+        wall_ = seconds_since(start);
+        write_run_json("done", "", nlohmann::json::object());
+        return RunSummary{out_.root.string(), state_.step, frames_,
+                          state_.time,        wall_,       final_hash_};
+    }
+
+   private:
+    // every sink of output k at the current state
+    void write_outputs(int k) {
+        if (render_) {
+            Clock::time_point t0 = Clock::now();
+            // the colour range is fixed on the first frame, so colours compare across frames
+            if (!range_) range_ = render::run_pressure_range<D>(spec_.render, state_.particles);
+            const render::Frame frame = render::build_frame<D>(settings_, state_, *range_);
+            const render::Image image = renderer_->draw(frame);
+            final_hash_ = render::image_hash(image);
+            out_times_.render += seconds_since(t0);
+            if (out_.frames) {
+                t0 = Clock::now();
+                render::write_png(image, out_.frame(k));
+                out_times_.png += seconds_since(t0);
+            }
+            if (video_) {
+                t0 = Clock::now();
+                video_->push(image);
+                out_times_.video += seconds_since(t0);
+            }
+        }
+        if (out_.particles) {
+            const Clock::time_point t0 = Clock::now();
+            write_vtp<D>(out_.vtp(k), state_.particles, summation_density(), state_.time);
+            pvd_.push_back({state_.time, out_.vtp_relative(k)});
+            write_pvd(out_.pvd(), pvd_);
+            out_times_.vtk += seconds_since(t0);
+        }
+        if (out_.probes) {
+            const Clock::time_point t0 = Clock::now();
+            probes_.sample<D>(state_.time, prm_, state_.particles);
+            probes_.write(out_.probes_csv());
+            out_times_.probes += seconds_since(t0);
+        }
+        ++frames_;
+        progress_.update(state_.time, state_.step, k, stats_.last_iterations, true);
+    }
+
+    // rho_i = sum_j m_j W_ij at the current positions, eq. (2.8) (the solver's own density is
+    // that of the start of its last step)
+    std::span<const Real> summation_density() {
+        const Particles<D>& pa = state_.particles;
+        build_neighbours<D>(pa.x, prm_.kernel, out_grid_, out_nbrs_);
+        out_rho_.resize(pa.size());
+        const Real W0 = prm_.kernel.W(0);
+        for (Index i = 0; i < static_cast<Index>(pa.size()); ++i)
+            out_rho_[i] = sph::density<D>(i, out_nbrs_, pa.m, W0);
+        return out_rho_;
+    }
+
+    // after a SimulationDiverged: the video with the frames so far, the failed state as
+    // particles_diverged.vtp; returns what run.json should add (errors here must not hide
+    // the divergence, so they are recorded instead of thrown)
+    nlohmann::json finish_after_failure() {
+        nlohmann::json extra = nlohmann::json::object();
+        if (video_) {
+            try {
+                video_->close();
+            } catch (const std::exception& e) {
+                extra["video_error"] = e.what();
+            }
+        }
+        if (out_.particles) {
+            try {
+                const std::string rel = (fs::path("particles") / "particles_diverged.vtp").string();
+                std::vector<Real> rho(state_.particles.rho_ref);
+                write_vtp<D>((out_.root / rel).string(), state_.particles, rho, state_.time);
+                extra["diverged_state"] = rel;
+            } catch (const std::exception& e) {
+                extra["diverged_state_error"] = e.what();
+            }
+        }
+        return extra;
+    }
+
+    void write_run_json(const std::string& status, const std::string& message,
+                        const nlohmann::json& extra) {
+        using nlohmann::json;
+        const Particles<D>& pa = state_.particles;
+        long long fluid = 0, wall = 0, solid = 0;
+        for (Kind k : pa.kind) (k == Kind::Fluid ? fluid : k == Kind::Wall ? wall : solid) += 1;
+        const StageTimes& st = step_times_;
+        json j;
+        j["scene"] = spec_.name;
+        j["source"] = spec_.source;
+        j["status"] = status;
+        if (!message.empty()) j["message"] = message;
+        j["version"] = ISPH_VERSION;
+        j["command"] = opt_.command_line;
+        j["threads"] = omp_get_max_threads();
+        j["dimension"] = D;
+        j["particles"] = {{"fluid", fluid},
+                          {"wall", wall},
+                          {"solid", solid},
+                          {"total", static_cast<long long>(pa.size())}};
+        j["steps"] = state_.step;
+        j["frames"] = frames_;
+        j["simulated_time"] = state_.time;
+        j["end_time"] = t_end_;
+        j["output_interval"] = spec_.time.output_interval;
+        j["wall_time"] = {
+            {"total", wall_},
+            {"step", st.total()},
+            {"neighbours", st.neighbours},
+            {"density", st.density},
+            {"predictor", st.predictor},
+            {"ppe_assembly", st.ppe_assembly},
+            {"ppe_solve", st.ppe_solve},
+            {"correction", st.correction},
+            {"shifting", st.shifting},
+            {"render", out_times_.render},
+            {"png", out_times_.png},
+            {"video", out_times_.video},
+            {"vtk", out_times_.vtk},
+            {"probes", out_times_.probes},
+            {"other", std::max(0.0, wall_ - st.total() - out_times_.total())},
+        };
+        j["ppe"] = {
+            {"solver", prm_.ppe.solver},
+            {"tolerance", prm_.ppe.tolerance},
+            {"solves", stats_.solves},
+            {"iterations_mean", stats_.solves > 0
+                                    ? json(static_cast<double>(stats_.iterations_sum) /
+                                           static_cast<double>(stats_.solves))
+                                    : json(nullptr)},
+            {"iterations_max", stats_.iterations_max},
+            {"relative_residual_max", stats_.residual_max},
+        };
+        j["dt"] = {{"min", finite_or_null(stats_.dt_min)},
+                   {"max", stats_.solves > 0 ? json(stats_.dt_max) : json(nullptr)}};
+        j["closest_pair_min_over_d0"] = finite_or_null(stats_.closest_min / prm_.d0);
+        j["final_image_hash"] = final_hash_.empty() ? json(nullptr) : json(final_hash_);
+        j["renderer"] = renderer_ ? json(renderer_->renderer_string()) : json(nullptr);
+        if (range_) j["pressure_range"] = {range_->vmin, range_->vmax};
+        j["outputs"] = {
+            {"frames", out_.frames ? json("frames/frame_NNNNN.png") : json(nullptr)},
+            {"video", out_.video ? json(spec_.name + ".mp4") : json(nullptr)},
+            {"particles", out_.particles ? json("particles.pvd") : json(nullptr)},
+            {"probes", out_.probes ? json("probes.csv") : json(nullptr)},
+        };
+        for (const auto& [key, value] : extra.items()) j[key] = value;
+        write_file_atomically(out_.run_json(), j.dump(2) + "\n");
+    }
+
+    const SceneSpec& spec_;
+    const RunOptions& opt_;
+    double t_end_;
+    std::vector<double> times_;
+    Params<D> prm_;
+    SimState<D> state_;
+    StepWorkspace<D> ws_;
+    OutputLayout out_;
+    bool render_ = false;
+    render::FrameSettings settings_;
+    std::optional<render::PressureRange> range_;
+    std::unique_ptr<render::GlRenderer> renderer_;
+    std::unique_ptr<render::VideoWriter> video_;
+    std::vector<PvdEntry> pvd_;
+    ProbeTable probes_;
+    ProgressBar progress_;
+    CellGrid<D> out_grid_;  // output-time neighbour search (summation density)
+    NeighbourList<D> out_nbrs_;
+    std::vector<Real> out_rho_;
+    StepStats stats_;
+    StageTimes step_times_;
+    OutputTimes out_times_;
+    int frames_ = 0;
+    double wall_ = 0;
+    std::string final_hash_;
+};
+
+}  // namespace
+
+RunSummary run(const SceneSpec& spec, const RunOptions& options) {
+    // results do not depend on the thread count (fixed-order reductions), only the speed does
+    if (options.threads > 0) omp_set_num_threads(options.threads);
+    if (spec.dimension == 3) return Driver<3>(spec, options).run();
+    return Driver<2>(spec, options).run();
+}
+
+}  // namespace isph

@@ -1,0 +1,54 @@
+#pragma once
+// The driver: a validated SceneSpec in, a run's outputs out. Steps the solver from one output
+// time to the next and, at each (t = 0 included), sends the state to the sinks the scene asks
+// for: PNG frame, MP4, VTK particles, probe CSV. Ends with run.json (counts, timings, hashes).
+// Throws; never exits (only app/main.cpp does).
+//
+// out_dir/
+//   frames/frame_NNNNN.png          output.frames
+//   <scene-name>.mp4                output.video and not --no-video (H.264, render.fps)
+//   particles/particles_NNNNN.vtp   output.particles, with particles.pvd next to particles/
+//   probes.csv                      if the scene has probes
+//   run.json                        always; "status": "done" or "diverged"
+// NNNNN is the output index (frame 0 is t = 0). Files of these names left by an earlier run in
+// the same directory are removed first, so the directory always describes one run.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sim/scene/scene_spec.hpp"
+
+namespace isph {
+
+struct RunOptions {
+    std::string out_dir;             // empty: default_out_dir(spec)
+    std::optional<double> end_time;  // replaces time.end [s] (> 0)
+    int threads = 0;                 // OpenMP threads; 0: the OpenMP default
+    bool no_video = false;           // skip the MP4 even if output.video
+    bool quiet = false;              // no progress bar
+    bool want_hash = false;          // render frames even if neither PNG nor MP4 is written
+    std::string command_line;        // recorded in run.json, for reproducing the run
+};
+
+struct RunSummary {
+    std::string out_dir;
+    long long steps = 0;
+    int frames = 0;                // outputs written, frame 0 included
+    double simulated_time = 0;     // [s]
+    double wall_time = 0;          // [s]
+    std::string final_image_hash;  // image_hash() of the last frame; empty if none rendered
+};
+
+/// "output/<scene-name>" (relative to the working directory).
+std::string default_out_dir(const SceneSpec& spec);
+
+/// Output times t_1..t_N after t = 0: k * interval, the last one clamped to `end` (so an end
+/// that is not a multiple of the interval still gets its output).
+std::vector<double> output_times(double end, double interval);
+
+/// Runs the scene. Throws render::OutputError if out_dir cannot be created or written, and
+/// rethrows SimulationDiverged after finishing the video with the frames so far and writing
+/// run.json with "status": "diverged".
+RunSummary run(const SceneSpec& spec, const RunOptions& options);
+
+}  // namespace isph

@@ -1,0 +1,54 @@
+#pragma once
+// SimState -> Frame: the pure half of rendering (MuJoCo's mjv_updateScene). No GL here, so the
+// draw list can be tested without a context; GlRenderer::draw() turns it into pixels.
+#include <array>
+#include <string>
+
+#include "render/frame.hpp"
+#include "sim/scene/scene_spec.hpp"
+#include "sim/sim_state.hpp"
+
+namespace isph::render {
+
+/// What build_frame() takes from the scene, resolved once per run.
+struct FrameSettings {
+    std::string title;              // the scene name
+    int width = 960, height = 540;  // image size [px]
+    std::string colormap = "viridis";
+    std::array<float, 2> view_min{0, 0}, view_max{1, 1};  // world box shown [m] (x, y)
+    float particle_radius = 0.0f;  // disc radius [m]: 0.5 * 1.05 d0, so neighbours overlap
+};
+
+/// The settings of `spec`: view = render.view if given, else the domain (x-y of a 3D scene).
+FrameSettings frame_settings(const SceneSpec& spec);
+
+/// Pressure mapped to the two ends of the colour map [Pa].
+struct PressureRange {
+    double vmin = 0, vmax = 1;
+};
+
+/// [0, 99th percentile of the fluid pressure] (nearest rank), so a few pressure spikes do not
+/// wash out the colours. If that is empty (no fluid, or no positive pressure) it is [0, 1] Pa.
+template <int D>
+PressureRange auto_pressure_range(const Particles<D>& pa);
+
+/// The range of a run: render.range if the scene fixes one, else auto_pressure_range() of the
+/// state given. The driver calls it once, on the first frame, and keeps the result for the
+/// whole run, so one colour means one pressure in every frame of a video.
+template <int D>
+PressureRange run_pressure_range(const RenderSpec& spec, const Particles<D>& pa);
+
+/// "t = 0.250 s"
+std::string time_label(double t);
+
+/// The draw list of one output: wall particles as grey discs, then solid particles, then fluid
+/// particles as discs coloured by pressure (clamped to `range`), a colour bar "p [Pa]" over
+/// `range`, the scene name as title and the time label. A 3D state is shown as its x-y
+/// projection (walls first, then the rest back to front by z).
+template <int D>
+Frame build_frame(const FrameSettings& settings, const SimState<D>& s, const PressureRange& range);
+
+inline constexpr Rgba kWallColor{150, 150, 150, 255};
+inline constexpr Rgba kSolidColor{90, 90, 90, 255};
+
+}  // namespace isph::render

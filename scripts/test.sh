@@ -1,0 +1,9 @@
+#!/usr/bin/env bash
+# Command (2) of the README: install what is missing, build, run the whole test suite.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/deps.sh
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
+cmake --build build -j"$(nproc)"
+export OMP_WAIT_POLICY=PASSIVE
+ctest --test-dir build --output-on-failure -j2 --timeout 1500

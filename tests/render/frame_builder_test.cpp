@@ -1,0 +1,145 @@
+// Tests of render/frame_builder.cpp without GL: the draw list of a state has one disc per
+// particle (walls grey and first, fluid coloured by pressure over the range), the colour bar,
+// labels and view the scene asks for, and the automatic range is [0, p99 of the fluid].
+#include "render/frame_builder.hpp"
+
+#include <gtest/gtest.h>
+
+#include "render/colormap.hpp"
+
+namespace isph::render {
+namespace {
+
+SceneSpec scene() {
+    SceneSpec s;
+    s.name = "tank";
+    s.d0 = 0.1;
+    s.domain = {{-0.5, -0.5, 0}, {1.5, 1.0, 0}};
+    s.render.width = 320;
+    s.render.height = 200;
+    s.render.colormap = "cividis";
+    return s;
+}
+
+SimState<2> state() {
+    SimState<2> s;
+    s.time = 0.25;
+    Particles<2>& pa = s.particles;
+    pa.add(Vec<2>(0.05, 0.05), Vec<2>::Zero(), 10, 1000, Kind::Fluid, -1);
+    pa.add(Vec<2>(-0.05, 0.05), Vec<2>::Zero(), 10, 1000, Kind::Wall, 0);
+    pa.add(Vec<2>(0.15, 0.05), Vec<2>::Zero(), 10, 1000, Kind::Fluid, -1);
+    pa.add(Vec<2>(0.5, 0.5), Vec<2>::Zero(), 10, 1000, Kind::Solid, 0);
+    pa.p = {0.0, 5000.0, 1000.0, 300.0};
+    return s;
+}
+
+bool same(Rgba a, Rgba b) { return a == b; }
+
+TEST(FrameSettings, FromTheScene) {
+    const FrameSettings f = frame_settings(scene());
+    EXPECT_EQ(f.title, "tank");
+    EXPECT_EQ(f.width, 320);
+    EXPECT_EQ(f.height, 200);
+    EXPECT_EQ(f.colormap, "cividis");
+    EXPECT_EQ(f.view_min, (std::array<float, 2>{-0.5f, -0.5f}));  // the domain by default
+    EXPECT_EQ(f.view_max, (std::array<float, 2>{1.5f, 1.0f}));
+    EXPECT_FLOAT_EQ(f.particle_radius, 0.5f * 1.05f * 0.1f);
+    SceneSpec s = scene();
+    s.render.has_view = true;
+    s.render.view = {{0, 0, 0}, {1, 0.5, 0}};
+    EXPECT_EQ(frame_settings(s).view_max, (std::array<float, 2>{1.0f, 0.5f}));
+}
+
+TEST(BuildFrame, OneDiscPerParticleWallsFirst) {
+    const FrameSettings fs = frame_settings(scene());
+    const Frame f = build_frame<2>(fs, state(), PressureRange{0.0, 1000.0});
+    ASSERT_EQ(f.discs.size(), 4u);
+    EXPECT_TRUE(same(f.discs[0].color, kWallColor));  // the wall, drawn first
+    EXPECT_FLOAT_EQ(f.discs[0].x, -0.05f);
+    // then the others in particle order: fluid p = 0, fluid p = 1000, solid
+    EXPECT_TRUE(same(f.discs[1].color, colormap_rgba("cividis", 0.0)));
+    EXPECT_TRUE(same(f.discs[2].color, colormap_rgba("cividis", 1.0)));
+    EXPECT_TRUE(same(f.discs[3].color, kSolidColor));
+    for (const Disc& d : f.discs) EXPECT_FLOAT_EQ(d.radius, fs.particle_radius);
+}
+
+TEST(BuildFrame, PressureIsClampedToTheRange) {
+    SimState<2> s = state();
+    s.particles.p = {-50.0, 0.0, 1e9, 0.0};
+    const Frame f = build_frame<2>(frame_settings(scene()), s, PressureRange{0.0, 1000.0});
+    EXPECT_TRUE(same(f.discs[1].color, colormap_rgba("cividis", 0.0)));
+    EXPECT_TRUE(same(f.discs[2].color, colormap_rgba("cividis", 1.0)));
+}
+
+TEST(BuildFrame, LabelsColourBarAndView) {
+    const Frame f = build_frame<2>(frame_settings(scene()), state(), PressureRange{0.0, 2000.0});
+    EXPECT_EQ(f.title, "tank");
+    EXPECT_EQ(f.time_label, "t = 0.250 s");
+    EXPECT_EQ(f.colorbar.label, "p [Pa]");
+    EXPECT_EQ(f.colorbar.colormap, "cividis");
+    EXPECT_DOUBLE_EQ(f.colorbar.vmin, 0.0);
+    EXPECT_DOUBLE_EQ(f.colorbar.vmax, 2000.0);
+    EXPECT_TRUE(f.colorbar.show);
+    EXPECT_EQ(f.width, 320);
+    EXPECT_EQ(f.height, 200);
+    EXPECT_FLOAT_EQ(f.view_min[0], -0.5f);
+    EXPECT_FLOAT_EQ(f.view_max[1], 1.0f);
+    EXPECT_TRUE(f.rects.empty());
+    EXPECT_TRUE(f.outlines.empty());
+}
+
+TEST(BuildFrame, ThreeDimensionalStateIsAnXyProjectionBackToFront) {
+    SimState<3> s;
+    s.particles.add(Vec<3>(0.1, 0.2, 0.9), Vec<3>::Zero(), 1, 1000, Kind::Fluid, -1);
+    s.particles.add(Vec<3>(0.3, 0.4, -0.5), Vec<3>::Zero(), 1, 1000, Kind::Fluid, -1);
+    s.particles.add(Vec<3>(0.5, 0.6, 2.0), Vec<3>::Zero(), 1, 1000, Kind::Wall, 0);
+    const Frame f = build_frame<3>(frame_settings(scene()), s, PressureRange{});
+    ASSERT_EQ(f.discs.size(), 3u);
+    EXPECT_FLOAT_EQ(f.discs[0].x, 0.5f);  // walls first
+    EXPECT_FLOAT_EQ(f.discs[1].x, 0.3f);  // then by z: -0.5 before 0.9
+    EXPECT_FLOAT_EQ(f.discs[1].y, 0.4f);
+    EXPECT_FLOAT_EQ(f.discs[2].x, 0.1f);
+}
+
+TEST(PressureRange, AutoIsZeroToThe99thPercentileOfTheFluid) {
+    Particles<2> pa;
+    for (int i = 1; i <= 200; ++i) {
+        pa.add(Vec<2>(0, 0), Vec<2>::Zero(), 1, 1000, Kind::Fluid, -1);
+        pa.p.back() = i;  // 1..200 Pa
+    }
+    pa.add(Vec<2>(0, 0), Vec<2>::Zero(), 1, 1000, Kind::Wall, 0);
+    pa.p.back() = 1e9;  // walls do not count
+    const PressureRange r = auto_pressure_range<2>(pa);
+    EXPECT_DOUBLE_EQ(r.vmin, 0.0);
+    EXPECT_DOUBLE_EQ(r.vmax, 198.0);  // nearest rank: ceil(0.99 * 200) = 198th value
+}
+
+TEST(PressureRange, FallsBackToOnePascalWithoutPositivePressure) {
+    Particles<2> pa;
+    EXPECT_DOUBLE_EQ(auto_pressure_range<2>(pa).vmax, 1.0);
+    pa.add(Vec<2>(0, 0), Vec<2>::Zero(), 1, 1000, Kind::Fluid, -1);
+    pa.p.back() = -10.0;
+    EXPECT_DOUBLE_EQ(auto_pressure_range<2>(pa).vmax, 1.0);
+}
+
+TEST(PressureRange, FixedRangeOfTheSceneWins) {
+    RenderSpec spec;
+    spec.auto_range = false;
+    spec.vmin = -100;
+    spec.vmax = 4000;
+    const PressureRange r = run_pressure_range<2>(spec, state().particles);
+    EXPECT_DOUBLE_EQ(r.vmin, -100);
+    EXPECT_DOUBLE_EQ(r.vmax, 4000);
+    spec.auto_range = true;
+    EXPECT_DOUBLE_EQ(run_pressure_range<2>(spec, state().particles).vmax,
+                     auto_pressure_range<2>(state().particles).vmax);
+}
+
+TEST(TimeLabel, ThreeDecimals) {
+    EXPECT_EQ(time_label(0.25), "t = 0.250 s");
+    EXPECT_EQ(time_label(0.0), "t = 0.000 s");
+    EXPECT_EQ(time_label(12.3456), "t = 12.346 s");
+}
+
+}  // namespace
+}  // namespace isph::render
