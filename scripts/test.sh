@@ -2,8 +2,6 @@
 # Command (2) of the README: install what is missing, build, run the whole test suite.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/deps.sh
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
-cmake --build build -j"$(nproc)"
+bash scripts/build.sh
 export OMP_WAIT_POLICY=PASSIVE
 ctest --test-dir build --output-on-failure -j2 --timeout 1500
