@@ -14,7 +14,7 @@ void detect_free_surface(const Params<D>& prm, const Particles<D>& pa, const Nei
         if (pa.kind[i] == Kind::Wall) { surface[i] = 0; return; }
         surface[i] = fs.criterion == FreeSurfaceCriterion::DivR
                          ? div_r[i] < fs.threshold
-                         : rho[i] < fs.threshold * prm.rho0;
+                         : rho[i] < fs.threshold * pa.rho_ref[i];
     });
     const Real band = 2.0 * prm.kernel.h;
     for_each_index(n, [&](Index i) {

@@ -7,6 +7,7 @@
 #include "free_surface.hpp"
 #include "parallel.hpp"
 #include "particle_shifting.hpp"
+#include "rigid_body.hpp"
 #include "sph_operators.hpp"
 #include "time_step.hpp"
 #include "wall_pressure.hpp"
@@ -33,6 +34,8 @@ void resize_workspace(StepWorkspace<D>& ws, std::size_t n) {
     ws.u_star.resize(n);
     ws.div_u.resize(n);
     ws.shift.resize(n);
+    ws.g_body.resize(n);
+    ws.dry.assign(n, 0);
 }
 
 template <int D>
@@ -52,7 +55,11 @@ struct PressureSeen {
     std::span<const Vec<D>> u_star;
     std::span<const Vec<D>> grad_p;
     Real dt;
+    std::span<const std::uint8_t> dry;
     Real operator()(Index i, Index j) const {
+        // a dry body particle is air to the fluid (and the fluid to it): the linear extension of
+        // the particle's own field, as if the neighbour were missing
+        if (hidden_pair<D>(pa, dry, i, j)) return p[i] + grad_p[i].dot(pa.x[j] - pa.x[i]);
         if (pa.kind[j] == Kind::Wall && prm.wall_pressure == WallPressure::MirrorNeumann)
             return p[i] + mirror_pressure_jump<D>(pa.x[i], pa.x[j], pa.n_wall[j], u_star[i],
                                                   pa.u[j], grad_p[i], pa.rho_ref[i], dt);
@@ -111,7 +118,9 @@ void particle_geometry(const Params<D>& prm, const Particles<D>& pa, StepWorkspa
     const Index n = static_cast<Index>(pa.size());
     const Real W0 = prm.kernel.W(0);
     for_each_index(n, [&](Index i) {
-        ws.rho[i] = sph::density<D>(i, ws.nbrs, pa.m, W0);  // eq. (2.8)
+        // eq. (2.8) in number-density form, rho_i = rho_ref_i sum_j V W_ij: the same for one
+        // fluid, and not smeared across a body's surface (Hu & Adams 2006, multiphase SPH)
+        ws.rho[i] = pa.rho_ref[i] * sph::number_density<D>(i, ws.nbrs, prm.volume, W0);
         ws.div_r[i] = sph::position_divergence<D>(i, ws.nbrs, prm.volume);
         ws.L[i] = prm.gradient == GradientForm::CorrectedDifference
                       ? sph::gradient_correction<D>(sph::kernel_moment<D>(i, ws.nbrs, prm.volume))
@@ -126,10 +135,14 @@ void initialise(const Params<D>& prm, SimState<D>& s, StepWorkspace<D>& ws) {
     const Particles<D>& pa = s.particles;
     const std::size_t n = pa.size();
     resize_workspace(ws, n);
-    // the initial pressure is hydrostatic: its gradient rho g is what the first step lags
+    // the initial pressure is hydrostatic where it is positive: its gradient rho g is what the
+    // first step lags (a body in the air starts at P = 0 with no gradient)
     s.grad_p.assign(n, Vec<D>::Zero());
     for (std::size_t i = 0; i < n; ++i)
-        if (pa.kind[i] != Kind::Wall) s.grad_p[i] = pa.rho_ref[i] * prm.g;
+        if (pa.kind[i] != Kind::Wall && pa.p[i] > 0)
+            s.grad_p[i] = (pa.kind[i] == Kind::Solid && prm.hydrostatic_bodies ? prm.rho0
+                                                                               : pa.rho_ref[i]) *
+                          prm.g;
 }
 
 template <int D>
@@ -158,26 +171,47 @@ StepReport advance(const Params<D>& prm, SimState<D>& s, StepWorkspace<D>& ws, R
     const Real dt = land_on(s.time, stable_dt(prm, max_speed(pa)), t_next);
     rep.dt = dt;
 
-    // 4. predictor, eq. (2.15): u* = u^n + dt (nu lap u + g); walls keep their velocity
+    // 4. predictor, eq. (2.15): u* = u^n + dt (nu lap u + g); walls keep their velocity; body
+    // particles feel the gravity of body_gravity()
+    if (!prm.bodies.empty()) body_gravity<D>(prm, pa, ws.nbrs, ws.g_body, ws.dry);
     for_each_index(n, [&](Index i) {
         if (pa.kind[i] == Kind::Wall) { ws.u_star[i] = pa.u[i]; return; }
+        if (pa.kind[i] == Kind::Solid) {
+            ws.u_star[i] = pa.u[i] + dt * (sph::viscous_laplacian_body<D>(i, ws.nbrs, V, prm.nu,
+                                                                           eta2, pa.u, pa.body,
+                                                                           pa.kind) +
+                                           ws.g_body[i]);
+            return;
+        }
         ws.u_star[i] = pa.u[i] + dt * (sph::viscous_laplacian<D>(i, ws.nbrs, V, prm.nu, eta2,
                                                                   pa.u) + prm.g);
     });
     // div u*, eq. (2.13); under the mirror rule the wall's normal flux is in the Neumann term of
     // the PPE, so walls show the particle's own velocity here (no double counting)
+    // hydrostatic_bodies: a body particle's gravity g' = rho0/rho_b g is balanced by the fluid's
+    // hydrostatic gradient (grad P / rho_b = g'), a balance the corrected Laplacian, exact for a
+    // linear P, cannot see across the jump of g; so the divergence takes every particle with the
+    // fluid's g, and the hydrostatic state stays the PPE's solution
     const bool mirror = prm.wall_pressure == WallPressure::MirrorNeumann;
+    const bool swap_g = prm.hydrostatic_bodies && !prm.bodies.empty();
+    auto u_div = [&](Index j) -> Vec<D> {
+        if (swap_g && pa.kind[j] == Kind::Solid) return ws.u_star[j] + dt * (prm.g - ws.g_body[j]);
+        return ws.u_star[j];
+    };
     for_each_index(n, [&](Index i) {
-        auto u_of = [&](Index j, Index) -> const Vec<D>& {
-            return mirror && pa.kind[j] == Kind::Wall ? ws.u_star[i] : ws.u_star[j];
+        const Vec<D> u_i = u_div(i);
+        auto u_of = [&](Index j, Index) -> Vec<D> {
+            return mirror && pa.kind[j] == Kind::Wall ? u_i : u_div(j);
         };
-        ws.div_u[i] = sph::velocity_divergence<D>(i, ws.nbrs, V, ws.u_star[i], u_of);
+        ws.div_u[i] = sph::velocity_divergence<D>(i, ws.nbrs, V, u_i, u_of);
     });
     rep.times.predictor = since(t0);
 
     // 5. pressure Poisson equation, eqs. (2.3) and (2.16)
     assemble_pressure_poisson<D>(
-        prm, PpeInputs<D>{pa, ws.nbrs, ws.u_star, ws.div_u, ws.rho, ws.surface, s.grad_p, dt},
+        prm, PpeInputs<D>{pa, ws.nbrs, ws.u_star, ws.div_u, ws.rho, ws.surface, s.grad_p, dt,
+                          prm.bodies.empty() ? std::span<const std::uint8_t>{}
+                                             : std::span<const std::uint8_t>(ws.dry)},
         ws.ppe);
     rep.ppe_rows = ws.ppe.A.rows;
     rep.times.ppe_assembly = since(t0);
@@ -207,7 +241,9 @@ StepReport advance(const Params<D>& prm, SimState<D>& s, StepWorkspace<D>& ws, R
     // 7. correction: u^{n+1} = u* - dt / rho grad P; the gradient is kept for the lagged terms
     {
         std::vector<Vec<D>> grad(static_cast<std::size_t>(n));
-        const PressureSeen<D> seen{prm, pa, pa.p, ws.u_star, s.grad_p, dt};
+        const PressureSeen<D> seen{prm, pa, pa.p, ws.u_star, s.grad_p, dt,
+                                   prm.bodies.empty() ? std::span<const std::uint8_t>{}
+                                                      : std::span<const std::uint8_t>(ws.dry)};
         pressure_gradient<D>(prm, pa, ws, seen, grad);
         // wall pressure for output: Shepard mean of the mirror values the fluid sees
         if (mirror) {
@@ -223,9 +259,27 @@ StepReport advance(const Params<D>& prm, SimState<D>& s, StepWorkspace<D>& ws, R
                 pa.p[w] = den > 0 ? num / den : 0.0;
             });
         }
+        // across a body's surface in the paper's passive solid, grad P / rho is what is continuous
+        // (hydrostatic_bodies: grad P is, and the particle's own density is right)
+        const bool weighted = prm.gradient == GradientForm::CorrectedDifference &&
+                              !prm.bodies.empty() && !prm.hydrostatic_bodies;
         for_each_index(n, [&](Index i) {
             if (pa.kind[i] == Kind::Wall) return;
-            pa.u[i] = ws.u_star[i] - (dt / pa.rho_ref[i]) * grad[i];
+            const Real rho_i = pa.rho_ref[i];
+            bool mixed = false;  // a neighbour of another density (a body's surface)
+            for (Index k = ws.nbrs.begin(i); weighted && k < ws.nbrs.end(i) && !mixed; ++k) {
+                const Index j = ws.nbrs.j[k];
+                mixed = pa.kind[j] != Kind::Wall && pa.rho_ref[j] != rho_i;
+            }
+            if (!mixed) {
+                pa.u[i] = ws.u_star[i] - (dt / rho_i) * grad[i];
+                return;
+            }
+            auto p_of = [&](Index j, Index) { return seen(i, j); };
+            auto rho_of = [&](Index j) { return pa.kind[j] == Kind::Wall ? rho_i : pa.rho_ref[j]; };
+            pa.u[i] = ws.u_star[i] - dt * sph::pressure_acceleration_corrected<D>(
+                                              i, ws.nbrs, prm.volume, ws.L[i], pa.p[i], rho_i,
+                                              p_of, rho_of);
         });
         // the lagged gradient (tangential wall term and Laplacian consistency of the next step)
         // is taken from the fluid side alone: through the walls' mirror values a gradient would
@@ -237,12 +291,19 @@ StepReport advance(const Params<D>& prm, SimState<D>& s, StepWorkspace<D>& ws, R
     }
     rep.times.correction = since(t0);
 
+    // 7b. rigid bodies, eqs. (2.17)-(2.22): body particles replaced by the rigid motion of their
+    // body, which moves as a whole to t + dt
+    if (!prm.bodies.empty()) {
+        move_rigid_bodies<D>(prm, s.bodies, pa, ws.g_body, dt);
+        rep.times.bodies = since(t0);
+    }
+
     // 8. particle shifting (Lind et al. 2012) computed on x^n, then positions x^{n+1}
     const Real u_max = max_speed(pa);
     if (prm.shifting.enabled)
         particle_shifting<D>(prm, pa, ws.nbrs, ws.near_surface, u_max, dt, ws.shift);
     for_each_index(n, [&](Index i) {
-        if (pa.kind[i] == Kind::Wall) return;
+        if (pa.kind[i] != Kind::Fluid) return;  // walls stay, bodies were moved in 7b
         pa.x[i] += dt * pa.u[i];
         if (prm.shifting.enabled) pa.x[i] += ws.shift[i];
     });

@@ -11,15 +11,16 @@ namespace isph {
 /// Wall time of each stage of one step [s].
 struct StageTimes {
     double neighbours = 0, density = 0, predictor = 0, ppe_assembly = 0, ppe_solve = 0,
-           correction = 0, shifting = 0;
+           correction = 0, bodies = 0, shifting = 0;
     StageTimes& operator+=(const StageTimes& o) {
         neighbours += o.neighbours; density += o.density; predictor += o.predictor;
         ppe_assembly += o.ppe_assembly; ppe_solve += o.ppe_solve; correction += o.correction;
-        shifting += o.shifting;
+        bodies += o.bodies; shifting += o.shifting;
         return *this;
     }
     double total() const {
-        return neighbours + density + predictor + ppe_assembly + ppe_solve + correction + shifting;
+        return neighbours + density + predictor + ppe_assembly + ppe_solve + correction + bodies +
+               shifting;
     }
 };
 

@@ -3,6 +3,9 @@
 // Method names from the scene are resolved to enums here, once.
 #include <string>
 
+#include <vector>
+
+#include "body_model.hpp"
 #include "kernel_quintic.hpp"
 #include "types.hpp"
 
@@ -53,6 +56,11 @@ struct Params {
     WallPressure wall_pressure = WallPressure::MirrorNeumann;
     GradientForm gradient = GradientForm::CorrectedDifference;
     bool laplacian_correction = true;  // consistent Laplacian on truncated support
+    // bodies: in the PPE a body particle below the waterline carries the fluid's hydrostatic
+    // gradient (gravity rho0/rho_b g, none above the waterline) and the body's own weight is
+    // applied in the rigid update; false: the paper's passive solid, whose pressure grows with
+    // the body's own density and so drives a flow along its vertical faces (see rigid_body.hpp)
+    bool hydrostatic_bodies = true;
     FreeSurfaceParams free_surface;
     ShiftingParams shifting;
     PpeParams ppe;
@@ -63,6 +71,8 @@ struct Params {
     Real output_interval = 0;      // [s]
 
     Vec<D> domain_min = Vec<D>::Zero(), domain_max = Vec<D>::Zero();  // fluid must stay inside
+
+    std::vector<BodyModel<D>> bodies;  // rigid bodies (section 2.3); empty: no body stage
 };
 
 }  // namespace isph

@@ -22,6 +22,7 @@ void assemble_pressure_poisson(const Params<D>& prm, const PpeInputs<D>& in, Ppe
     const Real eta2 = 1e-4 * prm.kernel.h * prm.kernel.h;  // eq. (2.14): eta^2 = 0.0001 h^2
     const bool mirror = prm.wall_pressure == WallPressure::MirrorNeumann;
     const Real dt = in.dt;
+    const bool harmonic = prm.hydrostatic_bodies && !prm.bodies.empty();
 
     // rows: unknowns in particle order. In the paper's rule, a wall particle without any fluid
     // or solid neighbour would be an isolated row (singular): it is held at P = 0 instead.
@@ -47,7 +48,8 @@ void assemble_pressure_poisson(const Params<D>& prm, const PpeInputs<D>& in, Ppe
     for (Index r = 0; r < rows; ++r) {
         const Index i = sys.particle_of_row[r];
         Index c = 1;  // diagonal
-        for (Index k = nb.begin(i); k < nb.end(i); ++k) c += sys.row_of_particle[nb.j[k]] >= 0;
+        for (Index k = nb.begin(i); k < nb.end(i); ++k)
+            c += sys.row_of_particle[nb.j[k]] >= 0 && !hidden_pair<D>(pa, in.dry, i, nb.j[k]);
         A.row_ptr[r + 1] = A.row_ptr[r] + c;
     }
     A.col.resize(static_cast<std::size_t>(A.row_ptr[rows]));
@@ -58,7 +60,7 @@ void assemble_pressure_poisson(const Params<D>& prm, const PpeInputs<D>& in, Ppe
         const Index i = sys.particle_of_row[r];
         const Real rho_i = pa.rho_ref[i];
         // source of eq. (2.3), per unit density
-        Real b = -(in.div_u[i] / dt + prm.alpha * (prm.rho0 - in.rho[i]) / (prm.rho0 * dt * dt));
+        Real b = -(in.div_u[i] / dt + prm.alpha * (rho_i - in.rho[i]) / (rho_i * dt * dt));
         Real diag = 0;
         Vec<D> c = Vec<D>::Zero();  // c_i = sum_j K_ij (x_j - x_i)
         Index slot = A.row_ptr[r];
@@ -66,16 +68,21 @@ void assemble_pressure_poisson(const Params<D>& prm, const PpeInputs<D>& in, Ppe
         Index diag_slot = -1;
         for (Index k = nb.begin(i); k < nb.end(i); ++k) {
             const Index j = nb.j[k];
-            const Pair<D>& q = nb.pair[k];
-            const bool wall_j = pa.kind[j] == Kind::Wall;
-            const Real rho_j = wall_j ? rho_i : pa.rho_ref[j];
-            const Real K = sph::laplacian_weight(V, rho_i, rho_j, q.r, q.dW, eta2);  // eq. (2.16)
-            c -= K * q.r_ij;
             if (!diag_placed && j > i) {
                 diag_slot = slot++;
                 A.col[diag_slot] = r;
                 diag_placed = true;
             }
+            // a dry body particle stands for air to the fluid: the pair drops out of the
+            // Laplacian and of its consistency term alike, like a neighbour beyond the surface
+            if (hidden_pair<D>(pa, in.dry, i, j)) continue;
+            const Pair<D>& q = nb.pair[k];
+            const bool wall_j = pa.kind[j] == Kind::Wall;
+            const Real rho_j = wall_j ? rho_i : pa.rho_ref[j];
+            const Real K = harmonic && rho_j != rho_i
+                               ? sph::laplacian_weight_harmonic(V, rho_i, rho_j, q.r, q.dW, eta2)
+                               : sph::laplacian_weight(V, rho_i, rho_j, q.r, q.dW, eta2);  // (2.16)
+            c -= K * q.r_ij;
             if (wall_j && mirror) {
                 // mirror value P_w = P_i + dP: the pair is known, it goes to the right-hand side
                 b += K * mirror_pressure_jump<D>(pa.x[i], pa.x[j], pa.n_wall[j], in.u_star[i],

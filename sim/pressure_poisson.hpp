@@ -34,7 +34,19 @@ struct PpeInputs {
     std::span<const std::uint8_t> surface;
     std::span<const Vec<D>> grad_p_prev;  // lagged gradient (consistency and tangential terms)
     Real dt;
+    // 1: a body particle above its waterline (hydrostatic_bodies), which the fluid does not see
+    // (empty: none)
+    std::span<const std::uint8_t> dry = {};
 };
+
+/// True if i and j do not see each other: a dry body particle (above its waterline, see
+/// body_gravity()) and a wet or fluid one. The dry part of a body is air to the water: it holds
+/// P = 0 by itself and only takes part in contact with walls.
+template <int D>
+inline bool hidden_pair(const Particles<D>& pa, std::span<const std::uint8_t> dry, Index i, Index j) {
+    if (dry.empty() || dry[i] == dry[j]) return false;
+    return pa.kind[i] != Kind::Wall && pa.kind[j] != Kind::Wall;
+}
 
 template <int D>
 void assemble_pressure_poisson(const Params<D>& prm, const PpeInputs<D>& in, PpeSystem& sys);

@@ -3,6 +3,7 @@
 // test use exactly these fields; everything else is recomputable scratch.
 #include <vector>
 
+#include "body_model.hpp"
 #include "particles.hpp"
 
 namespace isph {
@@ -15,6 +16,7 @@ struct SimState {
     Particles<D> particles;           // includes p: the previous pressure, the PPE warm start
     std::vector<Vec<D>> grad_p;       // last pressure gradient [Pa/m] (n); lagged terms of the
                                       // consistent Laplacian and of the wall-pressure rule
+    std::vector<BodyState<D>> bodies;  // pose and motion of each rigid body (Params::bodies)
 };
 
 }  // namespace isph

@@ -7,6 +7,7 @@
 #include <Eigen/LU>
 
 #include "neighbour_grid.hpp"
+#include "particles.hpp"
 #include "types.hpp"
 
 namespace isph::sph {
@@ -17,6 +18,15 @@ Real density(Index i, const NeighbourList<D>& nb, std::span<const Real> m, Real 
     Real rho = m[i] * W0;
     for (Index k = nb.begin(i); k < nb.end(i); ++k) rho += m[nb.j[k]] * nb.pair[k].W;
     return rho;
+}
+
+/// Number density per unit volume, sum_j V W_ij (self included): 1 in a full support. Times the
+/// particle's own density it is eq. (2.8) for a single fluid.
+template <int D>
+Real number_density(Index i, const NeighbourList<D>& nb, Real V, Real W0) {
+    Real s = W0;
+    for (Index k = nb.begin(i); k < nb.end(i); ++k) s += nb.pair[k].W;
+    return V * s;
 }
 
 /// Position divergence div r_i = -sum_j V_j r_ij . grad W_ij: D in the interior, smaller on a
@@ -74,10 +84,34 @@ Vec<D> viscous_laplacian(Index i, const NeighbourList<D>& nb, Real V, Real nu, R
     return (2.0 * nu * V) * s;
 }
 
+/// The same for a body particle: only pairs with other bodies' or fluid particles count. Inside a
+/// rigid body the pair terms are not central forces, so on a spinning body they would exert a
+/// torque of their own and slow it down.
+template <int D>
+Vec<D> viscous_laplacian_body(Index i, const NeighbourList<D>& nb, Real V, Real nu, Real eta2,
+                              std::span<const Vec<D>> u, std::span<const std::int32_t> body,
+                              std::span<const Kind> kind) {
+    Vec<D> s = Vec<D>::Zero();
+    for (Index k = nb.begin(i); k < nb.end(i); ++k) {
+        const Index j = nb.j[k];
+        if (kind[j] == Kind::Solid && body[j] == body[i]) continue;
+        const Pair<D>& q = nb.pair[k];
+        s += (q.r * q.dW / (q.r * q.r + eta2)) * (u[i] - u[j]);
+    }
+    return (2.0 * nu * V) * s;
+}
+
 /// Laplacian weight of eq. (2.16) for div(1/rho grad P): lap_i = sum_j K_ij (P_j - P_i), with
 /// K_ij = 2 V_j (2 / (rho_i + rho_j)) |dW/dr| r / (r^2 + eta^2) > 0, symmetric in i, j.
 inline Real laplacian_weight(Real V, Real rho_i, Real rho_j, Real r, Real dW, Real eta2) {
     return 2.0 * V * (2.0 / (rho_i + rho_j)) * (-dW) * r / (r * r + eta2);
+}
+
+/// The same with the pair's 1/rho the mean of 1/rho_i and 1/rho_j: consistent where grad P is
+/// continuous and 1/rho jumps (a body holding the fluid's hydrostatic pressure, see
+/// Params::hydrostatic_bodies). For one density both weights are equal.
+inline Real laplacian_weight_harmonic(Real V, Real rho_i, Real rho_j, Real r, Real dW, Real eta2) {
+    return 2.0 * V * (0.5 / rho_i + 0.5 / rho_j) * (-dW) * r / (r * r + eta2);
 }
 
 /// Pressure gradient, eq. (2.12) as written: rho_i sum_j m_j (P_j/rho_j^2 + P_i/rho_i^2) grad W.
@@ -103,6 +137,23 @@ Vec<D> pressure_gradient_corrected(Index i, const NeighbourList<D>& nb, Real V, 
     for (Index k = nb.begin(i); k < nb.end(i); ++k) {
         const Pair<D>& q = nb.pair[k];
         s += ((p_of(nb.j[k], k) - P_i) * q.dW_r) * q.r_ij;
+    }
+    return L * (V * s);
+}
+
+/// (1/rho grad P)_i across a density jump (a body's surface): the corrected difference form with
+/// each pair's difference divided by the pair density (rho_i + rho_j) / 2, the same pair density
+/// as the PPE's Laplacian (eq. 2.16 in div(1/rho grad P) form), so that the correction removes
+/// exactly what the PPE solved for. For one density it is the corrected gradient over rho.
+template <int D, class POf, class RhoOf>
+Vec<D> pressure_acceleration_corrected(Index i, const NeighbourList<D>& nb, Real V,
+                                       const Mat<D>& L, Real P_i, Real rho_i, POf&& p_of,
+                                       RhoOf&& rho_of) {
+    Vec<D> s = Vec<D>::Zero();
+    for (Index k = nb.begin(i); k < nb.end(i); ++k) {
+        const Pair<D>& q = nb.pair[k];
+        const Real rho_ij = 0.5 * (rho_i + rho_of(nb.j[k]));
+        s += ((p_of(nb.j[k], k) - P_i) / rho_ij * q.dW_r) * q.r_ij;
     }
     return L * (V * s);
 }

@@ -1,0 +1,48 @@
+#pragma once
+// BodyModel<D> (what a rigid body is: fixed after load, part of Params) and BodyState<D> (where it
+// is and how it moves: part of SimState). The particles of a body are Kind::Solid and keep their
+// index for the whole run; their positions are always the body's pose applied to q_body.
+#include <string>
+#include <vector>
+
+#include "rotation.hpp"
+#include "types.hpp"
+
+namespace isph {
+
+/// Degrees of freedom of a body.
+enum class BodyMotion {
+    Free,        // translation and rotation
+    Vertical,    // translation along gravity only (a box in guides), no rotation
+    Prescribed,  // velocity and angular velocity given by the scene
+};
+
+template <int D>
+struct BodyModel {
+    using Rot = Rotation<D>;
+    std::string name;
+    BodyMotion motion = BodyMotion::Free;
+    Real density = 0;                    // [kg/m^3]
+    Vec<D> half_extent = Vec<D>::Zero(); // geometry: a box about the centre, in the body frame [m]
+    std::vector<Index> particles;        // its Kind::Solid particles, in index order
+    std::vector<Vec<D>> q_body;          // eq. (2.18) at the initial pose (body frame) [m]
+    Real mass = 0;                       // [kg]
+    typename Rot::Inertia inertia_body = Rot::zero_inertia();  // eq. (2.19), mass-weighted, body frame [kg m^2]
+    Vec<D> prescribed_velocity = Vec<D>::Zero();              // Prescribed only [m/s]
+    typename Rot::Omega prescribed_omega = Rot::zero();       // Prescribed only [rad/s]
+};
+
+template <int D>
+struct BodyState {
+    using Rot = Rotation<D>;
+    Vec<D> centre = Vec<D>::Zero();                      // eq. (2.17) [m]
+    typename Rot::Orientation orientation = Rot::identity();
+    Vec<D> velocity = Vec<D>::Zero();                    // T of eq. (2.20) [m/s]
+    typename Rot::Omega omega = Rot::zero();             // R of eq. (2.21) [rad/s]
+    // force and torque (about the centre) the fluid and the walls' pressure put on the body over
+    // the last step, gravity excluded [N], [N m] (per metre of span in 2D)
+    Vec<D> force = Vec<D>::Zero();
+    typename Rot::Omega torque = Rot::zero();
+};
+
+}  // namespace isph

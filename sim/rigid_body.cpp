@@ -1,0 +1,163 @@
+#include "rigid_body.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace isph {
+
+template <int D>
+void make_rigid_body(const Particles<D>& pa, BodyModel<D>& model, BodyState<D>& state) {
+    using Rot = Rotation<D>;
+    model.mass = 0;
+    Vec<D> c = Vec<D>::Zero();
+    for (Index k : model.particles) {
+        model.mass += pa.m[k];
+        c += pa.m[k] * pa.x[k];
+    }
+    c /= model.mass;  // eq. (2.17); the body's particles have equal masses
+    model.q_body.clear();
+    model.inertia_body = Rot::zero_inertia();
+    for (Index k : model.particles) {
+        const Vec<D> q = pa.x[k] - c;  // eq. (2.18)
+        model.q_body.push_back(q);
+        model.inertia_body += Rot::inertia_of(q, pa.m[k]);  // eq. (2.19)
+    }
+    state = BodyState<D>{};
+    state.centre = c;
+}
+
+template <int D>
+void body_gravity(const Params<D>& prm, const Particles<D>& pa, const NeighbourList<D>& nb,
+                  std::span<Vec<D>> g_body, std::span<std::uint8_t> dry) {
+    const Real gn = prm.g.norm();
+    const Vec<D> up = gn > 0 ? Vec<D>(-prm.g / gn) : Vec<D>::UnitY();
+    for (const BodyModel<D>& model : prm.bodies) {
+        if (!prm.hydrostatic_bodies) {
+            for (Index i : model.particles) { g_body[i] = prm.g; dry[i] = 0; }
+            continue;
+        }
+        // waterline: the highest fluid particle within the support of one of the body's
+        Real line = -std::numeric_limits<Real>::infinity();
+        for (Index i : model.particles)
+            for (Index k = nb.begin(i); k < nb.end(i); ++k)
+                if (pa.kind[nb.j[k]] == Kind::Fluid) line = std::max(line, pa.x[nb.j[k]].dot(up));
+        const Vec<D> g_wet = (prm.rho0 / model.density) * prm.g;
+        for (Index i : model.particles) {
+            const bool wet = pa.x[i].dot(up) <= line + 0.5 * prm.d0;
+            g_body[i] = wet ? g_wet : Vec<D>::Zero();
+            dry[i] = !wet;
+        }
+    }
+}
+
+template <int D>
+void move_rigid_bodies(const Params<D>& prm, std::vector<BodyState<D>>& states, Particles<D>& pa,
+                       std::span<const Vec<D>> g_body, Real dt) {
+    using Rot = Rotation<D>;
+    for (std::size_t b = 0; b < prm.bodies.size(); ++b) {
+        const BodyModel<D>& model = prm.bodies[b];
+        BodyState<D>& st = states[b];
+        const Mat<D> R = Rot::matrix(st.orientation);
+        const typename Rot::Inertia I = Rot::in_world(model.inertia_body, st.orientation);
+
+        // eqs. (2.20)-(2.21): momentum and angular momentum of the corrected particle velocities
+        // (fixed order: the particles in index order)
+        // the predictor's gravity is swapped for the true one: what is left of the change of
+        // momentum is what the fluid (and the walls' pressure) did over the step (at step start
+        // the body moved rigidly with (velocity, omega): momentum M velocity, I omega)
+        Vec<D> P = Vec<D>::Zero(), G = Vec<D>::Zero();
+        typename Rot::Omega L = Rot::zero(), LG = Rot::zero();
+        for (std::size_t k = 0; k < model.particles.size(); ++k) {
+            const Index i = model.particles[k];
+            const Vec<D> q = R * model.q_body[k];
+            P += pa.m[i] * pa.u[i];
+            L += Rot::moment(q, pa.m[i] * pa.u[i]);
+            G += pa.m[i] * g_body[i];
+            LG += Rot::moment(q, pa.m[i] * g_body[i]);
+        }
+        st.force = (P - model.mass * st.velocity) / dt - G;
+        st.torque = (L - Rot::apply(I, st.omega)) / dt - LG;
+        const Vec<D> T_free = st.velocity + dt * (st.force / model.mass + prm.g);
+        const typename Rot::Omega w_free = Rot::solve(I, Rot::apply(I, st.omega) + dt * st.torque);
+
+        Vec<D> T = T_free;
+        typename Rot::Omega w = w_free;
+        switch (model.motion) {
+            case BodyMotion::Free: break;
+            case BodyMotion::Vertical: {
+                const Vec<D> e = prm.g.norm() > 0 ? Vec<D>(prm.g.normalized()) : Vec<D>::UnitY();
+                T = T.dot(e) * e;
+                w = Rot::zero();
+                break;
+            }
+            case BodyMotion::Prescribed:
+                T = model.prescribed_velocity;
+                w = model.prescribed_omega;
+                break;
+        }
+
+        // pose with the new velocity, as the fluid moves (x += dt u^{n+1}): a body integrated by
+        // another rule would drift against the fluid beside it by dt^2 a / 2 a step, and with
+        // alpha = 0 nothing would push that back
+        st.centre += dt * T;
+        st.orientation = Rot::integrate(st.orientation, w, dt);
+        st.velocity = T;
+        st.omega = w;
+
+        // every particle back on the rigid pose, with the velocity of eq. (2.22)
+        const Mat<D> R1 = Rot::matrix(st.orientation);
+        for (std::size_t k = 0; k < model.particles.size(); ++k) {
+            const Index i = model.particles[k];
+            const Vec<D> q = R1 * model.q_body[k];
+            pa.x[i] = st.centre + q;
+            pa.u[i] = T + Rot::velocity(w, q);
+        }
+    }
+}
+
+template <int D>
+std::vector<Vec<D>> body_corners(const BodyModel<D>& model, const BodyState<D>& state) {
+    const Mat<D> R = Rotation<D>::matrix(state.orientation);
+    const Vec<D>& a = model.half_extent;
+    std::vector<Vec<D>> out;
+    if constexpr (D == 2) {
+        const Real s[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+        for (const auto& c : s) out.push_back(state.centre + R * Vec<2>(c[0] * a[0], c[1] * a[1]));
+    } else {
+        for (int top = 0; top < 2; ++top) {
+            const Real s[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+            for (const auto& c : s)
+                out.push_back(state.centre +
+                              R * Vec<3>(c[0] * a[0], top ? a[1] : -a[1], c[1] * a[2]));
+        }
+    }
+    return out;
+}
+
+template <int D>
+Real body_signed_distance(const BodyModel<D>& model, const BodyState<D>& state, const Vec<D>& x) {
+    const Mat<D> R = Rotation<D>::matrix(state.orientation);
+    const Vec<D> q = R.transpose() * (x - state.centre);
+    const Vec<D> d = q.cwiseAbs() - model.half_extent;  // box signed distance
+    const Real outside = d.cwiseMax(0.0).norm();
+    const Real inside = std::min<Real>(d.maxCoeff(), 0.0);
+    return outside + inside;
+}
+
+template void make_rigid_body<2>(const Particles<2>&, BodyModel<2>&, BodyState<2>&);
+template void make_rigid_body<3>(const Particles<3>&, BodyModel<3>&, BodyState<3>&);
+template void body_gravity<2>(const Params<2>&, const Particles<2>&, const NeighbourList<2>&,
+                              std::span<Vec<2>>, std::span<std::uint8_t>);
+template void body_gravity<3>(const Params<3>&, const Particles<3>&, const NeighbourList<3>&,
+                              std::span<Vec<3>>, std::span<std::uint8_t>);
+template void move_rigid_bodies<2>(const Params<2>&, std::vector<BodyState<2>>&, Particles<2>&,
+                                   std::span<const Vec<2>>, Real);
+template void move_rigid_bodies<3>(const Params<3>&, std::vector<BodyState<3>>&, Particles<3>&,
+                                   std::span<const Vec<3>>, Real);
+template std::vector<Vec<2>> body_corners<2>(const BodyModel<2>&, const BodyState<2>&);
+template std::vector<Vec<3>> body_corners<3>(const BodyModel<3>&, const BodyState<3>&);
+template Real body_signed_distance<2>(const BodyModel<2>&, const BodyState<2>&, const Vec<2>&);
+template Real body_signed_distance<3>(const BodyModel<3>&, const BodyState<3>&, const Vec<3>&);
+
+}  // namespace isph

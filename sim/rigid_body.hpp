@@ -1,0 +1,52 @@
+#pragma once
+// The passively moving solid of Koshizuka et al. (paper section 2.3, eqs. 2.17-2.22): body
+// particles go through the predictor, the PPE and the correction like fluid; then each body's
+// particle velocities are replaced by the rigid motion they add up to, and the body is moved as a
+// whole, so that it stays exactly rigid.
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "neighbour_grid.hpp"
+
+#include "body_model.hpp"
+#include "params.hpp"
+#include "particles.hpp"
+
+namespace isph {
+
+/// Builds the model and initial state of a body from its particles (already added to `pa` as
+/// Kind::Solid with body id = its index). Centre by eq. (2.17), q by eq. (2.18), inertia by (2.19).
+template <int D>
+void make_rigid_body(const Particles<D>& pa, BodyModel<D>& model, BodyState<D>& state);
+
+/// Gravity each body particle feels in the predictor [m/s^2] (other particles: untouched). The
+/// paper's passive solid: g. With prm.hydrostatic_bodies: rho0 / rho_b g below the body's
+/// waterline (the highest fluid particle next to it) and 0 above, so that a body at rest holds
+/// the fluid's hydrostatic pressure, continuous across its faces, instead of its own column's;
+/// move_rigid_bodies() then swaps this gravity for the true one. A body with no fluid next to it
+/// is all dry (free fall is exact).
+/// `dry` is set to 1 for body particles above the waterline under hydrostatic_bodies (the fluid
+/// does not see them: see hidden_pair()), else 0.
+template <int D>
+void body_gravity(const Params<D>& prm, const Particles<D>& pa, const NeighbourList<D>& nb,
+                  std::span<Vec<D>> g_body, std::span<std::uint8_t> dry);
+
+/// After the correction step: T (eq. 2.20) and R (eq. 2.21) from the corrected particle
+/// velocities, the body's degrees of freedom applied, the force on it recorded, the pose advanced
+/// by dt with the new velocity (as the fluid: x += dt u^{n+1}; the turn is exact) and every body
+/// particle put back on the rigid pose with the velocity of eq. (2.22).
+template <int D>
+void move_rigid_bodies(const Params<D>& prm, std::vector<BodyState<D>>& states, Particles<D>& pa,
+                       std::span<const Vec<D>> g_body, Real dt);
+
+/// The body's outline in the world: the corners of its box in order (2D: 4; 3D: 8, bottom face
+/// then top face).
+template <int D>
+std::vector<Vec<D>> body_corners(const BodyModel<D>& model, const BodyState<D>& state);
+
+/// Signed distance of x from the body's surface: negative inside [m].
+template <int D>
+Real body_signed_distance(const BodyModel<D>& model, const BodyState<D>& state, const Vec<D>& x);
+
+}  // namespace isph
