@@ -14,6 +14,7 @@
 #include <system_error>
 
 #include "app/atomic_write.hpp"
+#include "app/body_table.hpp"
 #include "app/probe_table.hpp"
 #include "app/progress_bar.hpp"
 #include "app/vtk_writer.hpp"
@@ -27,6 +28,7 @@
 #include "sim/diagnostics.hpp"
 #include "sim/isph_step.hpp"
 #include "sim/neighbour_grid.hpp"
+#include "sim/rigid_body.hpp"
 #include "sim/scene/scene_builder.hpp"
 #include "sim/sph_operators.hpp"
 
@@ -76,6 +78,7 @@ struct OutputLayout {
     std::string vtp(int k) const { return (root / vtp_relative(k)).string(); }
     std::string pvd() const { return (root / "particles.pvd").string(); }
     std::string probes_csv() const { return (root / "probes.csv").string(); }
+    std::string bodies_csv() const { return (root / "bodies.csv").string(); }
     std::string run_json() const { return (root / "run.json").string(); }
     std::string video_file(const std::string& name) const {
         return (root / (name + ".mp4")).string();
@@ -229,7 +232,8 @@ class Driver {
             Clock::time_point t0 = Clock::now();
             // the colour range is fixed on the first frame, so colours compare across frames
             if (!range_) range_ = render::run_pressure_range<D>(spec_.render, state_.particles);
-            const render::Frame frame = render::build_frame<D>(settings_, state_, *range_);
+            const render::Frame frame =
+                render::build_frame<D>(settings_, state_, *range_, body_outlines());
             const render::Image image = renderer_->draw(frame);
             final_hash_ = render::image_hash(image);
             out_times_.render += seconds_since(t0);
@@ -257,19 +261,37 @@ class Driver {
             probes_.write(out_.probes_csv());
             out_times_.probes += seconds_since(t0);
         }
+        if (!prm_.bodies.empty()) {
+            const Clock::time_point t0 = Clock::now();
+            bodies_.sample<D>(prm_, state_);
+            bodies_.write(out_.bodies_csv());
+            out_times_.probes += seconds_since(t0);
+        }
         ++frames_;
         progress_.update(state_.time, state_.step, k, stats_.last_iterations, true);
     }
 
-    // rho_i = sum_j m_j W_ij at the current positions, eq. (2.8) (the solver's own density is
-    // that of the start of its last step)
+    // each body's box at its current pose, in x-y
+    render::BodyOutlines body_outlines() const {
+        render::BodyOutlines out;
+        for (std::size_t b = 0; b < prm_.bodies.size(); ++b) {
+            std::vector<std::array<float, 2>> poly;
+            for (const Vec<D>& c : body_corners<D>(prm_.bodies[b], state_.bodies[b]))
+                poly.push_back({static_cast<float>(c[0]), static_cast<float>(c[1])});
+            out.push_back(std::move(poly));
+        }
+        return out;
+    }
+
+    // rho_i = rho_ref_i sum_j V W_ij at the current positions, eq. (2.8) in the solver's
+    // number-density form (the solver's own density is that of the start of its last step)
     std::span<const Real> summation_density() {
         const Particles<D>& pa = state_.particles;
         build_neighbours<D>(pa.x, prm_.kernel, out_grid_, out_nbrs_);
         out_rho_.resize(pa.size());
         const Real W0 = prm_.kernel.W(0);
         for (Index i = 0; i < static_cast<Index>(pa.size()); ++i)
-            out_rho_[i] = sph::density<D>(i, out_nbrs_, pa.m, W0);
+            out_rho_[i] = pa.rho_ref[i] * sph::number_density<D>(i, out_nbrs_, prm_.volume, W0);
         return out_rho_;
     }
 
@@ -332,6 +354,7 @@ class Driver {
             {"ppe_assembly", st.ppe_assembly},
             {"ppe_solve", st.ppe_solve},
             {"correction", st.correction},
+            {"bodies", st.bodies},
             {"shifting", st.shifting},
             {"render", out_times_.render},
             {"png", out_times_.png},
@@ -362,6 +385,7 @@ class Driver {
             {"video", out_.video ? json(spec_.name + ".mp4") : json(nullptr)},
             {"particles", out_.particles ? json("particles.pvd") : json(nullptr)},
             {"probes", out_.probes ? json("probes.csv") : json(nullptr)},
+            {"bodies", prm_.bodies.empty() ? json(nullptr) : json("bodies.csv")},
         };
         for (const auto& [key, value] : extra.items()) j[key] = value;
         write_file_atomically(out_.run_json(), j.dump(2) + "\n");
@@ -382,6 +406,7 @@ class Driver {
     std::unique_ptr<render::VideoWriter> video_;
     std::vector<PvdEntry> pvd_;
     ProbeTable probes_;
+    BodyTable bodies_;
     ProgressBar progress_;
     CellGrid<D> out_grid_;  // output-time neighbour search (summation density)
     NeighbourList<D> out_nbrs_;

@@ -38,7 +38,7 @@ int main(int argc, char** argv) {
     try {
         const SceneSpec spec = load_scene(scene, sets);
         if (spec.dimension != 2) { std::cerr << "isph-bench: 2D scenes only for now\n"; return 2; }
-        const Params<2> prm = make_params<2>(spec);
+        Params<2> prm = make_params<2>(spec);
         SimState<2> s = make_initial_state<2>(spec, prm);
         StepWorkspace<2> ws;
         initialise<2>(prm, s, ws);

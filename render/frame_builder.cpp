@@ -52,7 +52,8 @@ std::string time_label(double t) {
 }
 
 template <int D>
-Frame build_frame(const FrameSettings& settings, const SimState<D>& s, const PressureRange& range) {
+Frame build_frame(const FrameSettings& settings, const SimState<D>& s, const PressureRange& range,
+                  const BodyOutlines& bodies) {
     const Particles<D>& pa = s.particles;
     Frame f;
     f.width = settings.width;
@@ -79,12 +80,25 @@ Frame build_frame(const FrameSettings& settings, const SimState<D>& s, const Pre
     const double span = range.vmax - range.vmin;
     const float r = settings.particle_radius;
     f.discs.reserve(pa.size());
+    const bool outlines = D == 2 && !bodies.empty();
     for (Index i : order) {
+        if (outlines && pa.kind[i] == Kind::Solid) continue;  // drawn from the geometry below
         Rgba c = kWallColor;
         if (pa.kind[i] == Kind::Solid) c = kSolidColor;
         if (pa.kind[i] == Kind::Fluid)
             c = colormap_rgba(settings.colormap, span > 0 ? (pa.p[i] - range.vmin) / span : 0.0);
         f.discs.push_back({static_cast<float>(pa.x[i][0]), static_cast<float>(pa.x[i][1]), r, c});
+    }
+    if (outlines) {
+        for (const auto& poly : bodies) {
+            Polyline pl;
+            pl.points = poly;
+            pl.closed = true;
+            pl.line = kBodyLine;
+            pl.fill = kBodyFill;
+            pl.width_px = 2.0f;
+            f.outlines.push_back(std::move(pl));
+        }
     }
     return f;
 }
@@ -93,7 +107,9 @@ template PressureRange auto_pressure_range<2>(const Particles<2>&);
 template PressureRange auto_pressure_range<3>(const Particles<3>&);
 template PressureRange run_pressure_range<2>(const RenderSpec&, const Particles<2>&);
 template PressureRange run_pressure_range<3>(const RenderSpec&, const Particles<3>&);
-template Frame build_frame<2>(const FrameSettings&, const SimState<2>&, const PressureRange&);
-template Frame build_frame<3>(const FrameSettings&, const SimState<3>&, const PressureRange&);
+template Frame build_frame<2>(const FrameSettings&, const SimState<2>&, const PressureRange&,
+                              const BodyOutlines&);
+template Frame build_frame<3>(const FrameSettings&, const SimState<3>&, const PressureRange&,
+                              const BodyOutlines&);
 
 }  // namespace isph::render

@@ -3,6 +3,7 @@
 // draw list can be tested without a context; GlRenderer::draw() turns it into pixels.
 #include <array>
 #include <string>
+#include <vector>
 
 #include "render/frame.hpp"
 #include "sim/scene/scene_spec.hpp"
@@ -45,10 +46,19 @@ std::string time_label(double t);
 /// particles as discs coloured by pressure (clamped to `range`), a colour bar "p [Pa]" over
 /// `range`, the scene name as title and the time label. A 3D state is shown as its x-y
 /// projection (walls first, then the rest back to front by z).
+/// Body outlines in world coordinates [m], one closed polygon per body (from its geometry and
+/// pose, see sim/rigid_body.hpp body_corners()).
+using BodyOutlines = std::vector<std::vector<std::array<float, 2>>>;
+
+/// In 2D the bodies are drawn from `bodies` (a dark line with a light fill) instead of as
+/// particles; in 3D, until the 3D renderer exists, as particles.
 template <int D>
-Frame build_frame(const FrameSettings& settings, const SimState<D>& s, const PressureRange& range);
+Frame build_frame(const FrameSettings& settings, const SimState<D>& s, const PressureRange& range,
+                  const BodyOutlines& bodies = {});
 
 inline constexpr Rgba kWallColor{150, 150, 150, 255};
 inline constexpr Rgba kSolidColor{90, 90, 90, 255};
+inline constexpr Rgba kBodyLine{30, 30, 30, 255};
+inline constexpr Rgba kBodyFill{215, 200, 170, 255};
 
 }  // namespace isph::render

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "dummy_particles.hpp"
+#include "rigid_body.hpp"
 
 namespace isph {
 
@@ -17,6 +18,7 @@ ResolvedMethod resolve_method(const MethodSpec& m, int dimension) {
     r.free_surface = paper ? FreeSurfaceParams{FreeSurfaceCriterion::Density, 0.97}
                            : FreeSurfaceParams{FreeSurfaceCriterion::DivR, dimension == 2 ? 1.6 : 2.4};
     r.shifting = ShiftingParams{!paper, 2.0, 0.2};
+    r.hydrostatic_bodies = !paper;
     if (m.wall_pressure)
         r.wall_pressure = *m.wall_pressure == "ppe_unknowns" ? WallPressure::PpeUnknowns
                                                              : WallPressure::MirrorNeumann;
@@ -24,6 +26,7 @@ ResolvedMethod resolve_method(const MethodSpec& m, int dimension) {
         r.gradient = *m.pressure_gradient == "symmetric" ? GradientForm::Symmetric
                                                          : GradientForm::CorrectedDifference;
     if (m.laplacian_correction) r.laplacian_correction = *m.laplacian_correction;
+    if (m.hydrostatic_bodies) r.hydrostatic_bodies = *m.hydrostatic_bodies;
     if (m.free_surface) {
         r.free_surface.criterion = m.free_surface->criterion == "density"
                                        ? FreeSurfaceCriterion::Density
@@ -52,6 +55,7 @@ Params<D> make_params(const SceneSpec& spec) {
     p.laplacian_correction = m.laplacian_correction;
     p.free_surface = m.free_surface;
     p.shifting = m.shifting;
+    p.hydrostatic_bodies = m.hydrostatic_bodies;
     p.ppe = PpeParams{spec.solver.type, spec.solver.tolerance, spec.solver.max_iterations};
     p.cfl = spec.time.cfl;
     p.dt_max = spec.time.dt_max;
@@ -59,11 +63,24 @@ Params<D> make_params(const SceneSpec& spec) {
     p.output_interval = spec.time.output_interval;
     p.domain_min = to_vec<D>(spec.domain.min);
     p.domain_max = to_vec<D>(spec.domain.max);
+    for (const BodySpec& b : spec.bodies) {
+        BodyModel<D> m;
+        m.name = b.name;
+        m.motion = b.motion == "vertical"     ? BodyMotion::Vertical
+                   : b.motion == "prescribed" ? BodyMotion::Prescribed
+                                              : BodyMotion::Free;
+        m.density = b.density_ratio * p.rho0;
+        m.half_extent = 0.5 * (to_vec<D>(b.box.max) - to_vec<D>(b.box.min));
+        m.prescribed_velocity = to_vec<D>(b.velocity);
+        if constexpr (D == 2) m.prescribed_omega = b.angular_velocity[2];
+        else m.prescribed_omega = to_vec<3>(b.angular_velocity);
+        p.bodies.push_back(std::move(m));
+    }
     return p;
 }
 
 template <int D>
-SimState<D> make_initial_state(const SceneSpec& spec, const Params<D>& prm) {
+SimState<D> make_initial_state(const SceneSpec& spec, Params<D>& prm) {
     SimState<D> s;
     Particles<D>& pa = s.particles;
     const Real d0 = prm.d0;
@@ -77,6 +94,16 @@ SimState<D> make_initial_state(const SceneSpec& spec, const Params<D>& prm) {
         }
         return false;
     };
+    // fluid leaves room for the bodies: no fluid node closer than d0/2 to a body's box
+    auto in_body = [&](const Vec<D>& x) {
+        for (const BodySpec& b : spec.bodies) {
+            const Vec<D> lo = to_vec<D>(b.box.min), hi = to_vec<D>(b.box.max);
+            const Vec<D> out = (lo - x).cwiseMax(x - hi).cwiseMax(0.0);
+            const bool inside = (x.array() > lo.array()).all() && (x.array() < hi.array()).all();
+            if (inside || out.norm() < 0.5 * d0 * (1.0 - 1e-9)) return true;
+        }
+        return false;
+    };
     // fluid on the lattice min + (k + 1/2) d0, hydrostatic pressure below each region's top
     for (const FluidRegionSpec& f : spec.fluid) {
         const Vec<D> lo = to_vec<D>(f.box.min), hi = to_vec<D>(f.box.max);
@@ -86,7 +113,7 @@ SimState<D> make_initial_state(const SceneSpec& spec, const Params<D>& prm) {
         while (true) {
             Vec<D> x;
             for (int d = 0; d < D; ++d) x[d] = lo[d] + (idx[d] + 0.5) * d0;
-            if (!in_block(x)) {
+            if (!in_block(x) && !in_body(x)) {
                 pa.add(x, u0, m, prm.rho0, Kind::Fluid, -1);
                 pa.p.back() = prm.rho0 * gmag * (hi[1] - x[1]);
             }
@@ -102,12 +129,58 @@ SimState<D> make_initial_state(const SceneSpec& spec, const Params<D>& prm) {
         if (ws.type == "tank") seed_tank<D>(pa, lo, hi, d0, layers, prm.rho0, static_cast<int>(w));
         else seed_block<D>(pa, lo, hi, d0, prm.rho0, static_cast<int>(w));
     }
+    // bodies on their own lattice min + (k + 1/2) d0, last in the particle order
+    const Real gy = prm.g.norm();
+    for (std::size_t b = 0; b < spec.bodies.size(); ++b) {
+        const BodySpec& bs = spec.bodies[b];
+        BodyModel<D>& model = prm.bodies[b];
+        const Vec<D> lo = to_vec<D>(bs.box.min), hi = to_vec<D>(bs.box.max);
+        // a body that starts in the water starts under hydrostatic pressure: the fluid's
+        // (continued through the body, hydrostatic_bodies) or its own weight's from its top
+        // down (the paper's passive solid; at equilibrium both give rho0 g draft at its bottom)
+        bool wet = false;
+        Real level = -1e300;  // still-water level beside the body
+        for (const FluidRegionSpec& f : spec.fluid) {
+            bool overlap = f.box.max[1] > bs.box.min[1];
+            for (int d = 0; d < D; ++d)
+                if (d != 1) overlap = overlap && f.box.min[d] < bs.box.max[d] && bs.box.min[d] < f.box.max[d];
+            if (overlap) { wet = true; level = std::max<Real>(level, f.box.max[1]); }
+        }
+        Eigen::Matrix<int, D, 1> cnt, idx = Eigen::Matrix<int, D, 1>::Zero();
+        for (int d = 0; d < D; ++d) cnt[d] = std::max(1, static_cast<int>(std::lround((hi[d] - lo[d]) / d0)));
+        model.particles.clear();
+        while (true) {
+            Vec<D> x;
+            // spacing d0, centred in the box (a box that is not a whole number of d0 wide
+            // keeps its geometry; its particles fill it to within d0/2)
+            for (int d = 0; d < D; ++d) x[d] = 0.5 * (lo[d] + hi[d]) + (idx[d] - 0.5 * (cnt[d] - 1)) * d0;
+            model.particles.push_back(static_cast<Index>(pa.size()));
+            pa.add(x, to_vec<D>(bs.velocity), model.density * prm.volume, model.density,
+                   Kind::Solid, static_cast<std::int32_t>(b));
+            if (wet)
+                pa.p.back() = prm.hydrostatic_bodies ? prm.rho0 * gy * std::max<Real>(0.0, level - x[1])
+                                                     : model.density * gy * (hi[1] - x[1]);
+            int d = 0;
+            while (d < D && ++idx[d] == cnt[d]) idx[d++] = 0;
+            if (d == D) break;
+        }
+        BodyState<D> st;
+        make_rigid_body<D>(pa, model, st);
+        st.velocity = to_vec<D>(bs.velocity);
+        if constexpr (D == 2) st.omega = bs.angular_velocity[2];
+        else st.omega = to_vec<3>(bs.angular_velocity);
+        // the particles move with the body from the start, eq. (2.22)
+        const Mat<D> R = Rotation<D>::matrix(st.orientation);
+        for (std::size_t k = 0; k < model.particles.size(); ++k)
+            pa.u[model.particles[k]] = st.velocity + Rotation<D>::velocity(st.omega, R * model.q_body[k]);
+        s.bodies.push_back(st);
+    }
     return s;
 }
 
 template Params<2> make_params<2>(const SceneSpec&);
 template Params<3> make_params<3>(const SceneSpec&);
-template SimState<2> make_initial_state<2>(const SceneSpec&, const Params<2>&);
-template SimState<3> make_initial_state<3>(const SceneSpec&, const Params<3>&);
+template SimState<2> make_initial_state<2>(const SceneSpec&, Params<2>&);
+template SimState<3> make_initial_state<3>(const SceneSpec&, Params<3>&);
 
 }  // namespace isph

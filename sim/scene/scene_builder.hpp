@@ -14,14 +14,17 @@ struct ResolvedMethod {
     bool laplacian_correction;
     FreeSurfaceParams free_surface;
     ShiftingParams shifting;
+    bool hydrostatic_bodies;
 };
 ResolvedMethod resolve_method(const MethodSpec& m, int dimension);
 
 template <int D>
 Params<D> make_params(const SceneSpec& spec);
 
+/// The state at t = 0: fluid, walls, then the bodies' particles. Completes prm.bodies (which
+/// particles each body has, their offsets and the inertia), so call it once per Params.
 template <int D>
-SimState<D> make_initial_state(const SceneSpec& spec, const Params<D>& prm);
+SimState<D> make_initial_state(const SceneSpec& spec, Params<D>& prm);
 
 template <int D>
 Vec<D> to_vec(const Vec3d& v) {

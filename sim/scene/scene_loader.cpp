@@ -20,6 +20,7 @@ namespace {
 
 // names accepted by string-valued options; the one place to extend when a method or solver is added
 const std::vector<std::string> kWallTypes = {"tank", "box"};
+const std::vector<std::string> kBodyMotions = {"free", "vertical", "prescribed"};
 const std::vector<std::string> kPresets = {"stabilised", "paper"};
 const std::vector<std::string> kWallPressureRules = {"mirror_neumann", "ppe_unknowns"};
 const std::vector<std::string> kPressureGradients = {"corrected_difference", "symmetric"};
@@ -130,6 +131,85 @@ WallSpec read_wall(JsonReader& r, const SceneSpec& s) {
     return w;
 }
 
+bool boxes_overlap(const BoxSpec& a, const BoxSpec& b, int dim) {
+    for (int k = 0; k < dim; ++k)
+        if (a.max[k] <= b.min[k] || b.max[k] <= a.min[k]) return false;
+    return true;
+}
+
+std::string box_text(const BoxSpec& b, int dim) {
+    return format_point(b.min, dim) + " to " + format_point(b.max, dim);
+}
+
+BodySpec read_body(JsonReader& r, const SceneSpec& s, const std::vector<BodySpec>& before) {
+    const int dim = s.dimension;
+    BodySpec b;
+    b.name = r.string("name");
+    if (b.name.empty()) r.fail_expected("name", "a non-empty string");
+    for (const BodySpec& o : before)
+        if (o.name == b.name)
+            r.fail("name", "expected a unique body name, got \"" + b.name + "\" twice");
+    JsonReader box = r.object("box");
+    b.box = read_box(box, dim);
+    box.finish();
+    check_inside(box, "min", b.box.min, s.domain, dim, "a corner");
+    check_inside(box, "max", b.box.max, s.domain, dim, "a corner");
+    for (int k = 0; k < dim; ++k) {
+        const double width = b.box.max[k] - b.box.min[k];
+        if (width < 2.0 * s.d0 * (1.0 - 1e-9)) {
+            fail_at(box, std::string("expected a body at least 2 d0 = ") +
+                             format_number(2.0 * s.d0) + " wide in every direction, got " +
+                             format_number(width) + " in " + kAxis[k]);
+        }
+    }
+    b.density_ratio = r.number("density_ratio", NumberRange::open(0.0, 1000.0));
+    b.motion = r.string_or("motion", b.motion, kBodyMotions);
+    b.velocity = r.vector_or("velocity", b.velocity, dim);
+    if (dim == 2) {
+        b.angular_velocity[2] = r.number_or("angular_velocity", 0.0);
+    } else {
+        b.angular_velocity = r.vector_or("angular_velocity", b.angular_velocity, 3);
+    }
+    if (b.motion == "vertical") {
+        for (int k = 0; k < dim; ++k) {
+            if (k != 1 && b.velocity[k] != 0)
+                r.fail_expected("velocity", "a vertical velocity (motion \"vertical\" moves along y only)");
+        }
+        if (b.angular_velocity != Vec3d{0, 0, 0})
+            r.fail_expected("angular_velocity", "0 (motion \"vertical\" does not rotate)");
+    }
+    for (std::size_t o = 0; o < before.size(); ++o) {
+        if (boxes_overlap(b.box, before[o].box, dim)) {
+            r.fail("box", "expected a body that does not overlap another, but " +
+                              box_text(b.box, dim) + " overlaps body \"" + before[o].name +
+                              "\" (" + box_text(before[o].box, dim) + ")");
+        }
+    }
+    for (std::size_t w = 0; w < s.walls.size(); ++w) {
+        const WallSpec& ws = s.walls[w];
+        bool bad = false;
+        if (ws.type == "box") {
+            bad = boxes_overlap(b.box, ws.box, dim);
+        } else {
+            // a body within the tank's footprint must lie inside it, above its floor
+            BoxSpec foot = ws.box;
+            foot.max[1] = s.domain.max[1];
+            if (boxes_overlap(b.box, foot, dim)) {
+                for (int k = 0; k < dim; ++k)
+                    bad = bad || b.box.min[k] < ws.box.min[k] - 1e-12 ||
+                          (k != 1 && b.box.max[k] > ws.box.max[k] + 1e-12);
+            }
+        }
+        if (bad) {
+            r.fail("box", "expected a body clear of the walls, but " + box_text(b.box, dim) +
+                              " crosses /walls/" + std::to_string(w) + " (" + ws.type + " " +
+                              box_text(ws.box, dim) + ")");
+        }
+    }
+    r.finish();
+    return b;
+}
+
 PhysicsSpec read_physics(JsonReader& r, int dim) {
     PhysicsSpec p;
     p.rho0 = r.number_or("rho0", p.rho0, NumberRange::positive());
@@ -175,6 +255,7 @@ MethodSpec read_method(JsonReader& r, int dim) {
     m.wall_pressure = r.optional_string("wall_pressure", kWallPressureRules);
     m.pressure_gradient = r.optional_string("pressure_gradient", kPressureGradients);
     m.laplacian_correction = r.optional_boolean("laplacian_correction");
+    m.hydrostatic_bodies = r.optional_boolean("hydrostatic_bodies");
     if (std::optional<JsonReader> fs = r.optional_object("free_surface")) {
         m.free_surface = read_free_surface(*fs, m.preset, dim);
     }
@@ -303,10 +384,12 @@ SceneSpec read_scene(const json& doc, const std::string& source) {
     domain.finish();
     s.d0 = top.number("d0", NumberRange::positive());
 
-    for (JsonReader& r : top.objects("fluid", /*allow_empty=*/false)) {
-        s.fluid.push_back(read_fluid(r, s));
-    }
+    // fluid may be empty only in a scene with bodies (a body falling in an empty tank)
+    std::vector<JsonReader> fluid =
+        top.has("bodies") ? top.objects("fluid") : top.objects("fluid", /*allow_empty=*/false);
+    for (JsonReader& r : fluid) s.fluid.push_back(read_fluid(r, s));
     for (JsonReader& r : top.objects_or_empty("walls")) s.walls.push_back(read_wall(r, s));
+    for (JsonReader& r : top.objects_or_empty("bodies")) s.bodies.push_back(read_body(r, s, s.bodies));
     if (std::optional<JsonReader> r = top.optional_object("physics")) {
         s.physics = read_physics(*r, dim);
     }

@@ -27,6 +27,15 @@ struct WallSpec {
     BoxSpec box;
 };
 
+struct BodySpec {
+    std::string name;              // /bodies/N/name (unique)
+    BoxSpec box;                   // /bodies/N/box: the body's box at t = 0 [m]
+    double density_ratio = 1.0;    // body / fluid density [-]
+    std::string motion = "free";   // "free" | "vertical" | "prescribed"
+    Vec3d velocity{0, 0, 0};       // initial velocity (prescribed: the velocity) [m/s]
+    Vec3d angular_velocity{0, 0, 0};  // 2D: z component only (first entry) [rad/s]
+};
+
 struct PhysicsSpec {
     double rho0 = 1000.0;        // reference density [kg/m^3]
     double nu = 1.0e-6;          // kinematic viscosity [m^2/s]
@@ -52,6 +61,7 @@ struct MethodSpec {
     std::optional<std::string> wall_pressure;      // "mirror_neumann" | "ppe_unknowns"
     std::optional<std::string> pressure_gradient;  // "corrected_difference" | "symmetric"
     std::optional<bool> laplacian_correction;      // consistent Laplacian on truncated support
+    std::optional<bool> hydrostatic_bodies;        // bodies hold the fluid's hydrostatic pressure
     std::optional<FreeSurfaceSpec> free_surface;
     std::optional<ShiftingSpec> shifting;
 };
@@ -102,6 +112,7 @@ struct SceneSpec {
     double d0 = 0.0;               // initial particle spacing [m] (required, > 0)
     std::vector<FluidRegionSpec> fluid;
     std::vector<WallSpec> walls;
+    std::vector<BodySpec> bodies;
     PhysicsSpec physics;
     MethodSpec method;
     TimeSpec time;

@@ -277,7 +277,7 @@ std::vector<BadScene> bad_scenes() {
         bad("MissingRequiredKey", patched(R"({"d0": null})"), "/d0",
             {"bad.json: /d0: missing required key 'd0' (expected a number > 0)"}),
         bad("UnknownTopLevelKey", patched(R"({"gravity": -9.81})"), "/gravity",
-            {"unknown key 'gravity'", "valid keys: d0, description, dimension"}),
+            {"unknown key 'gravity'", "valid keys: bodies, d0, description, dimension"}),
         bad("UnknownNestedKeyWithSuggestion", patched(R"({"physics": {"rh0": 1000}})"),
             "/physics/rh0", {"bad.json: /physics/rh0: unknown key 'rh0' (did you mean 'rho0'?)"}),
         bad("StringForNumber", patched(R"({"physics": {"rho0": "heavy"}})"), "/physics/rho0",

@@ -1,0 +1,195 @@
+// Rigid bodies (paper section 2.3): free fall, exact rigidity, rest in still water, flotation,
+// sinking to the bed, determinism.
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <cmath>
+
+#include "isph_step.hpp"
+#include "rigid_body.hpp"
+#include "run_scene.hpp"
+#include "scene/scene_builder.hpp"
+#include "scene/scene_loader.hpp"
+
+namespace isph {
+namespace {
+
+struct BodyRun {
+    SceneSpec spec;
+    Params<2> prm;
+    SimState<2> s;
+    StepWorkspace<2> ws;
+    std::vector<Real> dts;
+    explicit BodyRun(const std::string& text)
+        : spec(parse_scene_text(text, "body_test.json", {})),
+          prm(make_params<2>(spec)),
+          s(make_initial_state<2>(spec, prm)) {
+        initialise<2>(prm, s, ws);
+    }
+    template <class F>
+    void run_to(Real t, F&& after_step) {
+        while (s.time < t) {
+            const StepReport r = advance<2>(prm, s, ws, t);
+            dts.push_back(r.dt);
+            after_step(r);
+        }
+    }
+    void run_to(Real t) { run_to(t, [](const StepReport&) {}); }
+    Real fluid_speed_max() const {
+        Real m = 0;
+        for (std::size_t i = 0; i < s.particles.size(); ++i)
+            if (s.particles.kind[i] == Kind::Fluid) m = std::max(m, s.particles.u[i].norm());
+        return m;
+    }
+};
+
+// a submerged body held fixed: the water around it must stay at rest for any density ratio
+std::string fixed_body_scene(double ratio) {
+    return R"({"dimension": 2, "domain": {"min": [-0.1, -0.1], "max": [1.1, 0.6]}, "d0": 0.01,
+      "fluid": [{"box": {"min": [0, 0], "max": [1.0, 0.2]}}],
+      "walls": [{"type": "tank", "min": [0, 0], "max": [1.0, 0.45]}],
+      "bodies": [{"name": "b", "box": {"min": [0.4, 0.05], "max": [0.6, 0.15]},
+                  "density_ratio": )" + std::to_string(ratio) + R"(, "motion": "prescribed"}],
+      "time": {"end": 1.0, "output_interval": 0.1}})";
+}
+
+TEST(RigidBody, FixedSubmergedBodyLeavesStillWaterAtRest) {
+    for (double ratio : {1.0, 0.5, 2.0}) {
+        BodyRun r(fixed_body_scene(ratio));
+        r.run_to(0.5);
+        const Real scale = std::sqrt(9.81 * 0.2);
+        std::printf("ratio %.1f: max fluid speed %.3e sqrt(gH) after 0.5 s, force %.2f N/m\n", ratio,
+                    r.fluid_speed_max() / scale, r.s.bodies[0].force.y());
+        EXPECT_LT(r.fluid_speed_max(), 1e-3 * scale) << "density ratio " << ratio;
+    }
+}
+
+std::string with_body_box(std::string t, const std::string& lo, const std::string& hi) {
+    t.replace(t.find("[0.4, 0.05]"), 11, lo);
+    t.replace(t.find("[0.6, 0.15]"), 11, hi);
+    return t;
+}
+
+// a fixed body through the free surface: the water still stays at rest, and the force on the
+// body is the buoyancy of its wet part, rho0 g (0.2 m x 0.05 m)
+TEST(RigidBody, FixedBodyThroughTheSurfaceLeavesStillWaterAtRest) {
+    BodyRun r(with_body_box(fixed_body_scene(0.5), "[0.4, 0.15]", "[0.6, 0.25]"));
+    r.run_to(0.5);
+    const Real scale = std::sqrt(9.81 * 0.2);
+    EXPECT_LT(r.fluid_speed_max(), 1e-3 * scale);
+    EXPECT_NEAR(r.s.bodies[0].force.y(), 1000.0 * 9.81 * 0.2 * 0.05, 0.005 * 98.1);
+    EXPECT_GT(r.s.bodies[0].force.y(), 0.0);
+}
+
+// Archimedes: a free body of density ratio 0.5 placed at a draft of half its height stays there
+// (the issue's bound: within 3% of half its height), and its hydrodynamic force is its weight
+TEST(RigidBody, FloatingBodyHoldsItsArchimedesDraft) {
+    std::string t = with_body_box(fixed_body_scene(0.5), "[0.4, 0.15]", "[0.6, 0.25]");
+    t.replace(t.find("\"prescribed\""), 12, "\"free\"");
+    BodyRun r(t);
+    Real worst = 0;
+    r.run_to(1.0, [&](const StepReport&) {
+        const Real draft = 0.2 - (r.s.bodies[0].centre.y() - 0.05);
+        worst = std::max(worst, std::abs(draft - 0.05));
+    });
+    EXPECT_LT(worst, 0.03 * 0.05);
+    const Real weight = 0.5 * 1000.0 * 0.2 * 0.1 * 9.81;
+    EXPECT_NEAR(r.s.bodies[0].force.y(), weight, 0.005 * weight);
+    EXPECT_LT(std::abs(r.s.bodies[0].orientation), 1e-6);
+}
+
+// a body in an empty tank falls freely: against the time integrator's own free fall (the
+// fluid's semi-implicit Euler, v += g dt, x += v dt) to round-off, and against y0 - g t^2 / 2
+// within that scheme's error g t dt_max / 2
+TEST(RigidBody, BodyInAnEmptyTankFallsFreely) {
+    BodyRun r(R"({"dimension": 2, "domain": {"min": [-0.1, -0.1], "max": [1.1, 1.6]}, "d0": 0.01,
+      "fluid": [], "walls": [{"type": "tank", "min": [0, 0], "max": [1.0, 1.5]}],
+      "bodies": [{"name": "b", "box": {"min": [0.4, 1.0], "max": [0.6, 1.1]}, "density_ratio": 2.0}],
+      "time": {"end": 0.3, "output_interval": 0.1, "dt_max": 0.002}})");
+    const Real y0 = r.s.bodies[0].centre.y();
+    Real v = 0, y = y0, t = 0;
+    r.run_to(0.3, [&](const StepReport& rep) {
+        v -= 9.81 * rep.dt;
+        y += v * rep.dt;
+        t += rep.dt;
+    });
+    const Real yc = r.s.bodies[0].centre.y();
+    EXPECT_NEAR(yc, y, 1e-6 * (y0 - y));
+    EXPECT_NEAR(r.s.bodies[0].velocity.y(), -9.81 * 0.3, 1e-9);
+    EXPECT_NEAR(yc, y0 - 0.5 * 9.81 * 0.09, 0.5 * 9.81 * 0.3 * 0.002 + 1e-12);
+    EXPECT_LT(r.s.bodies[0].force.norm(), 1e-9 * 2000.0 * 0.02 * 9.81)
+        << "no pressure may act on a body in air";
+}
+
+// rigid motion is exact: a free body thrown and spinning in an empty tank keeps every pairwise
+// distance of its particles to round-off after every step, and (no torque in free flight) its
+// angular velocity
+TEST(RigidBody, RigidMotionIsExact) {
+    BodyRun r(R"({"dimension": 2, "domain": {"min": [-0.1, -0.1], "max": [2.1, 2.6]}, "d0": 0.01,
+      "fluid": [], "walls": [{"type": "tank", "min": [0, 0], "max": [2.0, 2.5]}],
+      "bodies": [{"name": "b", "box": {"min": [0.9, 1.5], "max": [1.1, 1.56]}, "density_ratio": 1.0,
+                  "velocity": [0.5, 1.0], "angular_velocity": 12.0}],
+      "time": {"end": 0.3, "output_interval": 0.1, "dt_max": 0.002}})");
+    const BodyModel<2>& body = r.prm.bodies[0];
+    const Particles<2>& pa = r.s.particles;
+    std::vector<Real> d_initial;
+    for (std::size_t a = 0; a < body.particles.size(); a += 3)
+        for (std::size_t b = a + 1; b < body.particles.size(); b += 5)
+            d_initial.push_back((pa.x[body.particles[a]] - pa.x[body.particles[b]]).norm());
+    Real worst = 0;
+    r.run_to(0.3, [&](const StepReport&) {
+        std::size_t k = 0;
+        for (std::size_t a = 0; a < body.particles.size(); a += 3)
+            for (std::size_t b = a + 1; b < body.particles.size(); b += 5)
+                worst = std::max(worst, std::abs((pa.x[body.particles[a]] -
+                                                  pa.x[body.particles[b]]).norm() - d_initial[k++]));
+    });
+    EXPECT_LT(worst, 1e-13);
+    EXPECT_NEAR(r.s.bodies[0].omega, 12.0, 1e-9);
+    EXPECT_NEAR(r.s.bodies[0].orientation, 12.0 * 0.3, 1e-9);
+}
+
+// 1 and 2 threads give the same state with a body moving in the water
+TEST(RigidBody, OneAndTwoThreadsAreBitIdentical) {
+    std::string t = with_body_box(fixed_body_scene(0.5), "[0.4, 0.2]", "[0.6, 0.3]");
+    t.replace(t.find("\"prescribed\""), 12, "\"free\"");
+    std::uint64_t h[2];
+    Vec<2> c[2];
+    for (int threads : {1, 2}) {
+        omp_set_num_threads(threads);
+        BodyRun r(t);
+        r.run_to(0.15);
+        h[threads - 1] = test::state_hash(r.s);
+        c[threads - 1] = r.s.bodies[0].centre;
+    }
+    omp_set_num_threads(2);
+    EXPECT_EQ(h[0], h[1]);
+    EXPECT_EQ(c[0], c[1]);
+    EXPECT_LT(c[0].y(), 0.25) << "the body released at the surface must have sunk in";
+}
+
+// bodies are validated like the rest of the scene
+TEST(RigidBody, BadBodiesAreRejectedWithThePointer) {
+    auto message = [](const std::string& patch_from, const std::string& patch_to) {
+        std::string t = fixed_body_scene(0.5);
+        t.replace(t.find(patch_from), patch_from.size(), patch_to);
+        try {
+            parse_scene_text(t, "bad.json", {});
+        } catch (const InputError& e) {
+            return std::string(e.what());
+        }
+        return std::string("no error");
+    };
+    EXPECT_NE(message("\"prescribed\"", "\"wobbly\"").find("/bodies/0/motion"), std::string::npos);
+    EXPECT_NE(message("[0.4, 0.05]", "[-0.05, 0.05]").find("crosses /walls/0"), std::string::npos);
+    EXPECT_NE(message("\"density_ratio\": ", "\"density_ratio\": -").find("/bodies/0/density_ratio"),
+              std::string::npos);
+    const std::string two = message(
+        "\"motion\": \"prescribed\"}]",
+        "\"motion\": \"prescribed\"}, {\"name\": \"c\", \"box\": {\"min\": [0.5, 0.1], \"max\": [0.7, 0.2]}, \"density_ratio\": 1}]");
+    EXPECT_NE(two.find("/bodies/1/box"), std::string::npos) << two;
+    EXPECT_NE(two.find("overlaps body \"b\""), std::string::npos) << two;
+}
+
+}  // namespace
+}  // namespace isph
