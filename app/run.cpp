@@ -230,10 +230,14 @@ class Driver {
     void write_outputs(int k) {
         if (render_) {
             Clock::time_point t0 = Clock::now();
-            // the colour range is fixed on the first frame, so colours compare across frames
-            if (!range_) range_ = render::run_pressure_range<D>(spec_.render, state_.particles);
+            std::span<const Real> density;
+            if (settings_.color_by == render::ColorBy::Density) density = summation_density();
+            // fixed on the first frame with a non-flat field, so colours compare across frames
+            if (!range_ || range_->fallback)
+                range_ = render::run_color_range<D>(spec_.render, state_.particles, density,
+                                                    static_cast<int>(prm_.bodies.size()));
             const render::Frame frame =
-                render::build_frame<D>(settings_, state_, *range_, body_outlines());
+                render::build_frame<D>(settings_, state_, *range_, body_outlines(), density);
             const render::Image image = renderer_->draw(frame);
             final_hash_ = render::image_hash(image);
             out_times_.render += seconds_since(t0);

@@ -10,8 +10,27 @@
 
 namespace isph::render {
 
+ColorBy color_by_from_name(const std::string& name) {
+    if (name == "velocity") return ColorBy::Velocity;
+    if (name == "density") return ColorBy::Density;
+    if (name == "body") return ColorBy::Body;
+    return ColorBy::Pressure;
+}
+
+std::string color_label(ColorBy by, bool auto_range) {
+    switch (by) {
+        case ColorBy::Pressure: return auto_range ? "p [Pa], auto 0-p99" : "p [Pa]";
+        case ColorBy::Velocity: return auto_range ? "|u| [m/s], auto 0-p99" : "|u| [m/s]";
+        case ColorBy::Density: return auto_range ? "rho [kg/m3], auto p1-p99" : "rho [kg/m3]";
+        case ColorBy::Body: return "body";
+    }
+    return "";
+}
+
 FrameSettings frame_settings(const SceneSpec& spec) {
     FrameSettings f;
+    f.color_by = color_by_from_name(spec.render.color_by);
+    f.auto_range = spec.render.auto_range && f.color_by != ColorBy::Body;
     f.title = spec.name;
     f.width = spec.render.width;
     f.height = spec.render.height;
@@ -30,12 +49,12 @@ PressureRange auto_pressure_range(const Particles<D>& pa) {
     std::vector<double> p;
     for (std::size_t i = 0; i < pa.size(); ++i)
         if (pa.kind[i] == Kind::Fluid && std::isfinite(pa.p[i])) p.push_back(pa.p[i]);
-    PressureRange r{0.0, 1.0};
+    PressureRange r{0.0, 1.0, true};
     if (p.empty()) return r;
     // nearest rank: the smallest value with at least 99% of the samples at or below it
     const std::size_t k = static_cast<std::size_t>(std::ceil(0.99 * p.size())) - 1;
     std::nth_element(p.begin(), p.begin() + static_cast<std::ptrdiff_t>(k), p.end());
-    if (p[k] > 0) r.vmax = p[k];
+    if (p[k] > 0) r = {0.0, p[k], false};
     return r;
 }
 
@@ -43,6 +62,57 @@ template <int D>
 PressureRange run_pressure_range(const RenderSpec& spec, const Particles<D>& pa) {
     if (!spec.auto_range) return {spec.vmin, spec.vmax};
     return auto_pressure_range(pa);
+}
+
+namespace {
+// nearest rank: the smallest value with at least a fraction q of the samples at or below it
+double percentile(std::vector<double>& v, double q) {
+    const std::size_t k =
+        std::min(v.size() - 1, static_cast<std::size_t>(std::max(1.0, std::ceil(q * v.size())) - 1));
+    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
+    return v[k];
+}
+}  // namespace
+
+template <int D>
+double color_value(ColorBy by, const Particles<D>& pa, Index i, std::span<const Real> density) {
+    switch (by) {
+        case ColorBy::Velocity: return pa.u[i].norm();
+        case ColorBy::Density:
+            return static_cast<std::size_t>(i) < density.size() ? density[i] : pa.rho_ref[i];
+        case ColorBy::Body: return pa.body[i];
+        case ColorBy::Pressure: break;
+    }
+    return pa.p[i];
+}
+
+template <int D>
+PressureRange auto_color_range(ColorBy by, const Particles<D>& pa, std::span<const Real> density,
+                               int n_bodies) {
+    if (by == ColorBy::Pressure) return auto_pressure_range(pa);
+    if (by == ColorBy::Body) return {0.0, std::max(1.0, n_bodies - 1.0)};
+    std::vector<double> v;
+    for (std::size_t i = 0; i < pa.size(); ++i) {
+        if (pa.kind[i] != Kind::Fluid) continue;
+        const double x = color_value<D>(by, pa, static_cast<Index>(i), density);
+        if (std::isfinite(x)) v.push_back(x);
+    }
+    if (v.empty()) return {0.0, 1.0, true};
+    if (by == ColorBy::Velocity) {
+        const double hi = percentile(v, 0.99);
+        return hi > 0 ? PressureRange{0.0, hi, false} : PressureRange{0.0, 1.0, true};
+    }
+    const double lo = percentile(v, 0.01), hi = percentile(v, 0.99);
+    if (hi > lo) return {lo, hi, false};
+    return {lo - 0.5, lo + 0.5, true};
+}
+
+template <int D>
+PressureRange run_color_range(const RenderSpec& spec, const Particles<D>& pa,
+                              std::span<const Real> density, int n_bodies) {
+    const ColorBy by = color_by_from_name(spec.color_by);
+    if (!spec.auto_range && by != ColorBy::Body) return {spec.vmin, spec.vmax};
+    return auto_color_range<D>(by, pa, density, n_bodies);
 }
 
 std::string time_label(double t) {
@@ -53,7 +123,7 @@ std::string time_label(double t) {
 
 template <int D>
 Frame build_frame(const FrameSettings& settings, const SimState<D>& s, const PressureRange& range,
-                  const BodyOutlines& bodies) {
+                  const BodyOutlines& bodies, std::span<const Real> density) {
     const Particles<D>& pa = s.particles;
     Frame f;
     f.width = settings.width;
@@ -65,7 +135,8 @@ Frame build_frame(const FrameSettings& settings, const SimState<D>& s, const Pre
     f.colorbar.colormap = settings.colormap;
     f.colorbar.vmin = range.vmin;
     f.colorbar.vmax = range.vmax;
-    f.colorbar.label = "p [Pa]";
+    f.colorbar.label = color_label(settings.color_by, settings.auto_range);
+    const bool by_body = settings.color_by == ColorBy::Body;
 
     // draw order: walls, then everything else (in 3D back to front along z, nearest last)
     std::vector<Index> order(pa.size());
@@ -85,17 +156,25 @@ Frame build_frame(const FrameSettings& settings, const SimState<D>& s, const Pre
         if (outlines && pa.kind[i] == Kind::Solid) continue;  // drawn from the geometry below
         Rgba c = kWallColor;
         if (pa.kind[i] == Kind::Solid) c = kSolidColor;
-        if (pa.kind[i] == Kind::Fluid)
-            c = colormap_rgba(settings.colormap, span > 0 ? (pa.p[i] - range.vmin) / span : 0.0);
+        if (pa.kind[i] == Kind::Fluid) {
+            const double v = color_value<D>(settings.color_by, pa, i, density);
+            c = by_body ? kFluidNeutral
+                        : colormap_rgba(settings.colormap, span > 0 ? (v - range.vmin) / span : 0.0);
+        }
+        if (pa.kind[i] == Kind::Solid && by_body)
+            c = colormap_rgba(settings.colormap, span > 0 ? (pa.body[i] - range.vmin) / span : 0.0);
         f.discs.push_back({static_cast<float>(pa.x[i][0]), static_cast<float>(pa.x[i][1]), r, c});
     }
     if (outlines) {
-        for (const auto& poly : bodies) {
+        for (std::size_t b = 0; b < bodies.size(); ++b) {
             Polyline pl;
-            pl.points = poly;
+            pl.points = bodies[b];
             pl.closed = true;
             pl.line = kBodyLine;
-            pl.fill = kBodyFill;
+            pl.fill = by_body ? colormap_rgba(settings.colormap,
+                                              span > 0 ? (static_cast<double>(b) - range.vmin) / span
+                                                       : 0.0)
+                              : kBodyFill;
             pl.width_px = 2.0f;
             f.outlines.push_back(std::move(pl));
         }
@@ -108,8 +187,16 @@ template PressureRange auto_pressure_range<3>(const Particles<3>&);
 template PressureRange run_pressure_range<2>(const RenderSpec&, const Particles<2>&);
 template PressureRange run_pressure_range<3>(const RenderSpec&, const Particles<3>&);
 template Frame build_frame<2>(const FrameSettings&, const SimState<2>&, const PressureRange&,
-                              const BodyOutlines&);
+                              const BodyOutlines&, std::span<const Real>);
 template Frame build_frame<3>(const FrameSettings&, const SimState<3>&, const PressureRange&,
-                              const BodyOutlines&);
+                              const BodyOutlines&, std::span<const Real>);
+template double color_value<2>(ColorBy, const Particles<2>&, Index, std::span<const Real>);
+template double color_value<3>(ColorBy, const Particles<3>&, Index, std::span<const Real>);
+template PressureRange auto_color_range<2>(ColorBy, const Particles<2>&, std::span<const Real>, int);
+template PressureRange auto_color_range<3>(ColorBy, const Particles<3>&, std::span<const Real>, int);
+template PressureRange run_color_range<2>(const RenderSpec&, const Particles<2>&,
+                                          std::span<const Real>, int);
+template PressureRange run_color_range<3>(const RenderSpec&, const Particles<3>&,
+                                          std::span<const Real>, int);
 
 }  // namespace isph::render

@@ -2,6 +2,7 @@
 // SimState -> Frame: the pure half of rendering (MuJoCo's mjv_updateScene). No GL here, so the
 // draw list can be tested without a context; GlRenderer::draw() turns it into pixels.
 #include <array>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -11,6 +12,12 @@
 
 namespace isph::render {
 
+/// The particle field the discs are coloured by (scene `render.color_by`).
+enum class ColorBy { Pressure, Velocity, Density, Body };
+
+/// "pressure" | "velocity" | "density" | "body" (the loader has checked the name).
+ColorBy color_by_from_name(const std::string& name);
+
 /// What build_frame() takes from the scene, resolved once per run.
 struct FrameSettings {
     std::string title;              // the scene name
@@ -18,7 +25,13 @@ struct FrameSettings {
     std::string colormap = "viridis";
     std::array<float, 2> view_min{0, 0}, view_max{1, 1};  // world box shown [m] (x, y)
     float particle_radius = 0.0f;  // disc radius [m]: 0.5 * 1.05 d0, so neighbours overlap
+    ColorBy color_by = ColorBy::Pressure;
+    bool auto_range = true;  // the colour bar's label says how an automatic range was chosen
 };
+
+/// Colour bar label, e.g. "p [Pa]", "|u| [m/s]"; an automatic range is stated on it
+/// ("p [Pa], auto 0-p99": zero to the 99th percentile; "rho [kg/m3], auto p1-p99").
+std::string color_label(ColorBy by, bool auto_range);
 
 /// The settings of `spec`: view = render.view if given, else the domain (x-y of a 3D scene).
 FrameSettings frame_settings(const SceneSpec& spec);
@@ -26,6 +39,8 @@ FrameSettings frame_settings(const SceneSpec& spec);
 /// Pressure mapped to the two ends of the colour map [Pa].
 struct PressureRange {
     double vmin = 0, vmax = 1;
+    bool fallback = false;  // automatic range of an empty or flat field: the driver tries again
+                            // on the next frame (the speed at t = 0 is zero everywhere)
 };
 
 /// [0, 99th percentile of the fluid pressure] (nearest rank), so a few pressure spikes do not
@@ -38,6 +53,23 @@ PressureRange auto_pressure_range(const Particles<D>& pa);
 /// whole run, so one colour means one pressure in every frame of a video.
 template <int D>
 PressureRange run_pressure_range(const RenderSpec& spec, const Particles<D>& pa);
+
+/// The value fluid particle i is coloured by: p, |u|, or density[i] (the summation density the
+/// caller passes; Density needs it).
+template <int D>
+double color_value(ColorBy by, const Particles<D>& pa, Index i, std::span<const Real> density);
+
+/// Automatic range of a field over the fluid (robust percentiles, nearest rank): pressure and
+/// speed [0, p99] (so a few spikes do not wash out the colours), density [p1, p99], body ids
+/// [0, max(1, n_bodies - 1)]. An empty or flat field falls back to a unit-wide range.
+template <int D>
+PressureRange auto_color_range(ColorBy by, const Particles<D>& pa, std::span<const Real> density,
+                               int n_bodies);
+
+/// render.range if fixed, else auto_color_range() of the state given (fixed once per run).
+template <int D>
+PressureRange run_color_range(const RenderSpec& spec, const Particles<D>& pa,
+                              std::span<const Real> density, int n_bodies);
 
 /// "t = 0.250 s"
 std::string time_label(double t);
@@ -52,13 +84,17 @@ using BodyOutlines = std::vector<std::vector<std::array<float, 2>>>;
 
 /// In 2D the bodies are drawn from `bodies` (a dark line with a light fill) instead of as
 /// particles; in 3D, until the 3D renderer exists, as particles.
+/// Fluid discs are coloured by settings.color_by (`density`: the summation density per particle,
+/// needed only for ColorBy::Density); ColorBy::Body paints the fluid a neutral blue and fills each
+/// body with the colour of its id.
 template <int D>
 Frame build_frame(const FrameSettings& settings, const SimState<D>& s, const PressureRange& range,
-                  const BodyOutlines& bodies = {});
+                  const BodyOutlines& bodies = {}, std::span<const Real> density = {});
 
 inline constexpr Rgba kWallColor{150, 150, 150, 255};
 inline constexpr Rgba kSolidColor{90, 90, 90, 255};
 inline constexpr Rgba kBodyLine{30, 30, 30, 255};
 inline constexpr Rgba kBodyFill{215, 200, 170, 255};
+inline constexpr Rgba kFluidNeutral{120, 170, 220, 255};  // fluid when colouring by body
 
 }  // namespace isph::render

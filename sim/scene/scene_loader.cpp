@@ -28,6 +28,7 @@ const std::vector<std::string> kFreeSurfaceCriteria = {"div_r", "density"};
 const std::vector<std::string> kSolverTypes = {"jacobi-pcg"};
 const std::vector<std::string> kProbeTypes = {"pressure", "surface_height", "front"};
 const std::vector<std::string> kColormaps = {"viridis", "cividis", "jet"};
+const std::vector<std::string> kColorBy = {"pressure", "velocity", "density", "body"};
 
 // free-surface thresholds used when a scene names the criterion but gives no threshold
 constexpr double kDivRThreshold2d = 1.6;  // div r of a full 2D support is 2
@@ -334,6 +335,7 @@ RenderSpec read_render(JsonReader& r, int dim) {
     rs.width = r.integer_or("width", rs.width, NumberRange::closed(16, 8192));
     rs.height = r.integer_or("height", rs.height, NumberRange::closed(16, 8192));
     rs.colormap = r.string_or("colormap", rs.colormap, kColormaps);
+    rs.color_by = r.string_or("color_by", rs.color_by, kColorBy);
     if (std::optional<JsonValue> range = r.find("range")) {
         const json& v = range->json();
         const bool pair = v.is_array() && v.size() == 2 && v[0].is_number() && v[1].is_number();

@@ -90,6 +90,7 @@ struct RenderSpec {
     int width = 960;
     int height = 540;
     std::string colormap = "viridis";
+    std::string color_by = "pressure";  // pressure | velocity | density | body
     bool auto_range = true;        // "range": "auto" or [vmin, vmax]
     double vmin = 0.0, vmax = 1.0;
     int fps = 25;

@@ -75,7 +75,7 @@ TEST(BuildFrame, LabelsColourBarAndView) {
     const Frame f = build_frame<2>(frame_settings(scene()), state(), PressureRange{0.0, 2000.0});
     EXPECT_EQ(f.title, "tank");
     EXPECT_EQ(f.time_label, "t = 0.250 s");
-    EXPECT_EQ(f.colorbar.label, "p [Pa]");
+    EXPECT_EQ(f.colorbar.label, "p [Pa], auto 0-p99");  // the scene's range is automatic
     EXPECT_EQ(f.colorbar.colormap, "cividis");
     EXPECT_DOUBLE_EQ(f.colorbar.vmin, 0.0);
     EXPECT_DOUBLE_EQ(f.colorbar.vmax, 2000.0);
@@ -133,6 +133,86 @@ TEST(PressureRange, FixedRangeOfTheSceneWins) {
     spec.auto_range = true;
     EXPECT_DOUBLE_EQ(run_pressure_range<2>(spec, state().particles).vmax,
                      auto_pressure_range<2>(state().particles).vmax);
+}
+
+TEST(ColorBy, NamesLabelsAndFixedRanges) {
+    EXPECT_EQ(color_by_from_name("pressure"), ColorBy::Pressure);
+    EXPECT_EQ(color_by_from_name("velocity"), ColorBy::Velocity);
+    EXPECT_EQ(color_by_from_name("density"), ColorBy::Density);
+    EXPECT_EQ(color_by_from_name("body"), ColorBy::Body);
+    EXPECT_EQ(color_label(ColorBy::Pressure, false), "p [Pa]");
+    EXPECT_EQ(color_label(ColorBy::Velocity, true), "|u| [m/s], auto 0-p99");
+    EXPECT_EQ(color_label(ColorBy::Density, true), "rho [kg/m3], auto p1-p99");
+    SceneSpec sc = scene();
+    sc.render.auto_range = false;
+    sc.render.color_by = "velocity";
+    const FrameSettings fs = frame_settings(sc);
+    EXPECT_EQ(fs.color_by, ColorBy::Velocity);
+    EXPECT_EQ(build_frame<2>(fs, state(), PressureRange{0, 1}).colorbar.label, "|u| [m/s]");
+}
+
+TEST(ColorBy, VelocityColoursTheFluidBySpeed) {
+    SceneSpec sc = scene();
+    sc.render.color_by = "velocity";
+    SimState<2> s = state();
+    s.particles.u[0] = Vec<2>(3.0, 4.0);  // |u| = 5: the top of the range
+    s.particles.u[2] = Vec<2>(0.0, 0.0);
+    const Frame f = build_frame<2>(frame_settings(sc), s, PressureRange{0.0, 5.0});
+    // walls first: discs are wall, fluid 0, fluid 2, solid
+    EXPECT_TRUE(same(f.discs[1].color, colormap_rgba("cividis", 1.0)));
+    EXPECT_TRUE(same(f.discs[2].color, colormap_rgba("cividis", 0.0)));
+}
+
+TEST(ColorBy, DensityComesFromTheCallersSummationDensity) {
+    SceneSpec sc = scene();
+    sc.render.color_by = "density";
+    const std::vector<Real> rho = {990.0, 1000.0, 1010.0, 1000.0};
+    const Frame f = build_frame<2>(frame_settings(sc), state(), PressureRange{990.0, 1010.0}, {},
+                                   rho);
+    EXPECT_TRUE(same(f.discs[1].color, colormap_rgba("cividis", 0.0)));
+    EXPECT_TRUE(same(f.discs[2].color, colormap_rgba("cividis", 1.0)));
+}
+
+TEST(ColorBy, AutomaticRangesAreRobustPercentiles) {
+    Particles<2> pa;
+    std::vector<Real> rho;
+    for (int i = 1; i <= 200; ++i) {
+        pa.add(Vec<2>(0, 0), Vec<2>(0.0, 0.01 * i), 1, 1000, Kind::Fluid, -1);
+        rho.push_back(900.0 + i);
+    }
+    pa.add(Vec<2>(0, 0), Vec<2>(1e6, 0), 1, 1000, Kind::Wall, 0);  // walls do not count
+    rho.push_back(0.0);
+    const PressureRange v = auto_color_range<2>(ColorBy::Velocity, pa, {}, 0);
+    EXPECT_DOUBLE_EQ(v.vmin, 0.0);
+    EXPECT_DOUBLE_EQ(v.vmax, 1.98);  // 198th of 200 speeds
+    const PressureRange d = auto_color_range<2>(ColorBy::Density, pa, rho, 0);
+    EXPECT_DOUBLE_EQ(d.vmin, 902.0);  // ceil(0.01 * 200) = 2nd value
+    EXPECT_DOUBLE_EQ(d.vmax, 1098.0);
+    const PressureRange b = auto_color_range<2>(ColorBy::Body, pa, {}, 4);
+    EXPECT_DOUBLE_EQ(b.vmax, 3.0);
+    // a flat field still has a non-empty range
+    Particles<2> flat;
+    flat.add(Vec<2>(0, 0), Vec<2>::Zero(), 1, 1000, Kind::Fluid, -1);
+    EXPECT_GT(auto_color_range<2>(ColorBy::Velocity, flat, {}, 0).vmax, 0.0);
+    EXPECT_TRUE(auto_color_range<2>(ColorBy::Velocity, flat, {}, 0).fallback);
+    EXPECT_FALSE(v.fallback);
+    const std::vector<Real> one = {1000.0};
+    const PressureRange f1 = auto_color_range<2>(ColorBy::Density, flat, one, 0);
+    EXPECT_LT(f1.vmin, 1000.0);
+    EXPECT_GT(f1.vmax, 1000.0);
+}
+
+TEST(ColorBy, BodyFillsEachOutlineWithTheColourOfItsId) {
+    SceneSpec sc = scene();
+    sc.render.color_by = "body";
+    const BodyOutlines outlines = {{{0.4f, 0.4f}, {0.6f, 0.4f}, {0.6f, 0.6f}},
+                                   {{0.8f, 0.4f}, {0.9f, 0.4f}, {0.9f, 0.6f}}};
+    const Frame f = build_frame<2>(frame_settings(sc), state(), PressureRange{0.0, 1.0}, outlines);
+    ASSERT_EQ(f.outlines.size(), 2u);
+    EXPECT_TRUE(same(f.outlines[0].fill, colormap_rgba("cividis", 0.0)));
+    EXPECT_TRUE(same(f.outlines[1].fill, colormap_rgba("cividis", 1.0)));
+    EXPECT_TRUE(same(f.discs[1].color, kFluidNeutral));
+    EXPECT_EQ(f.colorbar.label, "body");
 }
 
 TEST(TimeLabel, ThreeDecimals) {
