@@ -1,6 +1,8 @@
-# isph-render: the command-line driver. app/main.cpp is the only place that exits.
+# isph-render and isph-compare: the command-line drivers; their main files are the only places
+# that exit.
 file(GLOB ISPH_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(REMOVE_ITEM ISPH_APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
+list(REMOVE_ITEM ISPH_APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/compare_main.cpp)
 add_library(isph_app STATIC ${ISPH_APP_SOURCES})
 target_include_directories(isph_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(isph_app PUBLIC isph_sim isph_render)
@@ -10,3 +12,10 @@ if(CLI11_FOUND)
   target_link_libraries(isph-render PRIVATE CLI11::CLI11)
 endif()
 set_target_properties(isph-render PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+# isph-compare: visual regression check of PNG frames (render/image_compare); needs no solver
+add_executable(isph-compare compare_main.cpp)
+target_link_libraries(isph-compare PRIVATE isph_render)
+if(CLI11_FOUND)
+  target_link_libraries(isph-compare PRIVATE CLI11::CLI11)
+endif()
+set_target_properties(isph-compare PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -1,5 +1,5 @@
 // isph-render: parse and check the flags, load the scene, run it, map errors to exit codes.
-// The only place in the project that exits.
+// With app/compare_main.cpp (isph-compare), the only places in the project that exit.
 //   0  done
 //   1  internal error (a bug: please report it with the command line)
 //   2  bad input: scene file (InputError), output not writable (OutputError), bad flags

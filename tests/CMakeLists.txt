@@ -22,7 +22,8 @@ if(ISPH_APP_TESTS)
   add_executable(isph_app_tests ${ISPH_APP_TESTS})
   target_link_libraries(isph_app_tests PRIVATE isph_app GTest::gtest_main)
   target_compile_definitions(isph_app_tests PRIVATE ${ISPH_TEST_DEFS}
-      ISPH_RENDER_EXE="$<TARGET_FILE:isph-render>")
-  add_dependencies(isph_app_tests isph-render)
+      ISPH_RENDER_EXE="$<TARGET_FILE:isph-render>"
+      ISPH_COMPARE_EXE="$<TARGET_FILE:isph-compare>")
+  add_dependencies(isph_app_tests isph-render isph-compare)
   gtest_discover_tests(isph_app_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1200)
 endif()
