@@ -295,6 +295,7 @@ StepReport advance(const Params<D>& prm, SimState<D>& s, StepWorkspace<D>& ws, R
     // body, which moves as a whole to t + dt
     if (!prm.bodies.empty()) {
         move_rigid_bodies<D>(prm, s.bodies, pa, ws.g_body, dt);
+        body_wall_contact<D>(prm, s.bodies, pa, ws.nbrs);
         rep.times.bodies = since(t0);
     }
 

@@ -51,6 +51,21 @@ void body_gravity(const Params<D>& prm, const Particles<D>& pa, const NeighbourL
     }
 }
 
+namespace {
+// every particle of the body on its rigid pose, with the velocity of eq. (2.22)
+template <int D>
+void place_body_particles(const BodyModel<D>& model, const BodyState<D>& st, Particles<D>& pa) {
+    using Rot = Rotation<D>;
+    const Mat<D> R = Rot::matrix(st.orientation);
+    for (std::size_t k = 0; k < model.particles.size(); ++k) {
+        const Index i = model.particles[k];
+        const Vec<D> q = R * model.q_body[k];
+        pa.x[i] = st.centre + q;
+        pa.u[i] = st.velocity + Rot::velocity(st.omega, q);
+    }
+}
+}  // namespace
+
 template <int D>
 void move_rigid_bodies(const Params<D>& prm, std::vector<BodyState<D>>& states, Particles<D>& pa,
                        std::span<const Vec<D>> g_body, Real dt) {
@@ -105,15 +120,45 @@ void move_rigid_bodies(const Params<D>& prm, std::vector<BodyState<D>>& states, 
         st.velocity = T;
         st.omega = w;
 
-        // every particle back on the rigid pose, with the velocity of eq. (2.22)
-        const Mat<D> R1 = Rot::matrix(st.orientation);
-        for (std::size_t k = 0; k < model.particles.size(); ++k) {
-            const Index i = model.particles[k];
-            const Vec<D> q = R1 * model.q_body[k];
-            pa.x[i] = st.centre + q;
-            pa.u[i] = T + Rot::velocity(w, q);
-        }
+        place_body_particles(model, st, pa);
     }
+}
+
+template <int D>
+int body_wall_contact(const Params<D>& prm, std::vector<BodyState<D>>& states, Particles<D>& pa,
+                      const NeighbourList<D>& nb) {
+    int touching = 0;
+    for (std::size_t b = 0; b < prm.bodies.size(); ++b) {
+        const BodyModel<D>& model = prm.bodies[b];
+        BodyState<D>& st = states[b];
+        bool contact = false;
+        for (int pass = 0; pass < D; ++pass) {
+            // deepest overlap over the body's particle-wall pairs (fixed order: particle index,
+            // then neighbour order)
+            Real deepest = 0;
+            Vec<D> normal = Vec<D>::Zero();
+            for (Index i : model.particles)
+                for (Index k = nb.begin(i); k < nb.end(i); ++k) {
+                    const Index w = nb.j[k];
+                    if (pa.kind[w] != Kind::Wall) continue;
+                    const Vec<D>& n = pa.n_wall[w];
+                    const Real overlap = prm.d0 - (pa.x[i] - pa.x[w]).dot(n);
+                    // only a wall particle the body particle stands over (within the lattice
+                    // cell across the normal): a corner's side layers do not count
+                    const Vec<D> d = pa.x[i] - pa.x[w];
+                    if ((d - d.dot(n) * n).norm() > 0.5 * prm.d0) continue;
+                    if (overlap > deepest + 1e-12 * prm.d0) { deepest = overlap; normal = n; }
+                }
+            if (deepest <= 0) break;
+            contact = true;
+            st.centre += deepest * normal;
+            const Real into = st.velocity.dot(normal);
+            if (into < 0) st.velocity -= into * normal;
+            place_body_particles(model, st, pa);
+        }
+        touching += contact;
+    }
+    return touching;
 }
 
 template <int D>
@@ -155,6 +200,10 @@ template void move_rigid_bodies<2>(const Params<2>&, std::vector<BodyState<2>>&,
                                    std::span<const Vec<2>>, Real);
 template void move_rigid_bodies<3>(const Params<3>&, std::vector<BodyState<3>>&, Particles<3>&,
                                    std::span<const Vec<3>>, Real);
+template int body_wall_contact<2>(const Params<2>&, std::vector<BodyState<2>>&, Particles<2>&,
+                                  const NeighbourList<2>&);
+template int body_wall_contact<3>(const Params<3>&, std::vector<BodyState<3>>&, Particles<3>&,
+                                  const NeighbourList<3>&);
 template std::vector<Vec<2>> body_corners<2>(const BodyModel<2>&, const BodyState<2>&);
 template std::vector<Vec<3>> body_corners<3>(const BodyModel<3>&, const BodyState<3>&);
 template Real body_signed_distance<2>(const BodyModel<2>&, const BodyState<2>&, const Vec<2>&);

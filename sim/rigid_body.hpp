@@ -40,6 +40,17 @@ template <int D>
 void move_rigid_bodies(const Params<D>& prm, std::vector<BodyState<D>>& states, Particles<D>& pa,
                        std::span<const Vec<D>> g_body, Real dt);
 
+/// Contact with the walls, after move_rigid_bodies(): the lattice keeps a body particle d0 from
+/// the wall particles' layer (measured along the wall's normal), so wherever a body particle has
+/// come closer than that to a wall particle it is in contact. The body is moved back out along
+/// that wall's normal by the deepest overlap, and its velocity into the wall is removed
+/// (inelastic, frictionless); repeated for up to D walls (a corner). Pairs are those of `nb`
+/// (the step's neighbours: the pose moved by far less than their reach). Returns the number of
+/// bodies in contact.
+template <int D>
+int body_wall_contact(const Params<D>& prm, std::vector<BodyState<D>>& states, Particles<D>& pa,
+                      const NeighbourList<D>& nb);
+
 /// The body's outline in the world: the corners of its box in order (2D: 4; 3D: 8, bottom face
 /// then top face).
 template <int D>
