@@ -26,6 +26,7 @@ struct BodyModel {
     Vec<D> half_extent = Vec<D>::Zero(); // geometry: a box about the centre, in the body frame [m]
     std::vector<Index> particles;        // its Kind::Solid particles, in index order
     std::vector<Vec<D>> q_body;          // eq. (2.18) at the initial pose (body frame) [m]
+    Real friction = 0.5;                 // Coulomb coefficient of the contact with walls [-]
     Real mass = 0;                       // [kg]
     typename Rot::Inertia inertia_body = Rot::zero_inertia();  // eq. (2.19), mass-weighted, body frame [kg m^2]
     Vec<D> prescribed_velocity = Vec<D>::Zero();              // Prescribed only [m/s]

@@ -308,6 +308,7 @@ StepReport advance(const Params<D>& prm, SimState<D>& s, StepWorkspace<D>& ws, R
         pa.x[i] += dt * pa.u[i];
         if (prm.shifting.enabled) pa.x[i] += ws.shift[i];
     });
+    if (!prm.bodies.empty()) rep.pushed_out = keep_fluid_out_of_bodies<D>(prm, s.bodies, pa);
     rep.times.shifting = since(t0);
 
     s.time = s.time + dt == t_next || t_next - (s.time + dt) < 1e-12 * t_next ? t_next : s.time + dt;

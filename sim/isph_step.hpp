@@ -31,6 +31,7 @@ struct StepReport {
     Index surface_particles = 0;
     Real u_max = 0;         // max fluid speed after the step [m/s]
     Real closest_pair = 0;  // at the start of the step [m]
+    Index pushed_out = 0;   // fluid particles put back on a body's surface (keep_fluid_out_of_bodies)
     StageTimes times;
 };
 

@@ -1,5 +1,7 @@
 #include "rigid_body.hpp"
 
+#include "parallel.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -153,12 +155,56 @@ int body_wall_contact(const Params<D>& prm, std::vector<BodyState<D>>& states, P
             contact = true;
             st.centre += deepest * normal;
             const Real into = st.velocity.dot(normal);
-            if (into < 0) st.velocity -= into * normal;
+            if (into < 0) {
+                // the normal impulse M |v.n| stops the approach; Coulomb friction takes up to
+                // mu times as much from the sliding velocity (a resting body stays put)
+                st.velocity -= into * normal;
+                Vec<D> slide = st.velocity - st.velocity.dot(normal) * normal;
+                const Real ts = slide.norm(), cap = model.friction * (-into);
+                if (ts > 0) st.velocity -= (ts <= cap ? 1.0 : cap / ts) * slide;
+            }
             place_body_particles(model, st, pa);
         }
         touching += contact;
     }
     return touching;
+}
+
+template <int D>
+Index keep_fluid_out_of_bodies(const Params<D>& prm, const std::vector<BodyState<D>>& states,
+                               Particles<D>& pa) {
+    using Rot = Rotation<D>;
+    const Index n = static_cast<Index>(pa.size());
+    Index moved = 0;
+    for (std::size_t b = 0; b < prm.bodies.size(); ++b) {
+        const BodyModel<D>& model = prm.bodies[b];
+        const BodyState<D>& st = states[b];
+        const Mat<D> R = Rot::matrix(st.orientation);
+        const Vec<D>& a = model.half_extent;
+        const Real reach = a.norm();
+        // each particle is changed by its own data only: the order does not matter
+        moved += static_cast<Index>(fixed_order_sum(n, [&](Index i) -> Real {
+            if (pa.kind[i] != Kind::Fluid || (pa.x[i] - st.centre).norm() > reach) return 0.0;
+            const Vec<D> q = R.transpose() * (pa.x[i] - st.centre);
+            // depth below the box surface on every axis; a particle within d0/2 of it is in
+            // contact (its disc touches the outer layer), one deeper has crossed that layer
+            const Vec<D> depth = a - q.cwiseAbs();
+            if (depth.minCoeff() <= 0.5 * prm.d0) return 0.0;
+            int d = 0;
+            depth.minCoeff(&d);  // the nearest face
+            Vec<D> n_body = Vec<D>::Zero();
+            n_body[d] = q[d] > 0 ? 1 : -1;
+            Vec<D> q_out = q;
+            q_out[d] = n_body[d] * a[d];
+            pa.x[i] = st.centre + R * q_out;
+            const Vec<D> nrm = R * n_body;
+            const Vec<D> u_wall = st.velocity + Rot::velocity(st.omega, R * q_out);
+            const Real into = (pa.u[i] - u_wall).dot(nrm);
+            if (into < 0) pa.u[i] -= into * nrm;
+            return 1.0;
+        }));
+    }
+    return moved;
 }
 
 template <int D>
@@ -204,6 +250,10 @@ template int body_wall_contact<2>(const Params<2>&, std::vector<BodyState<2>>&, 
                                   const NeighbourList<2>&);
 template int body_wall_contact<3>(const Params<3>&, std::vector<BodyState<3>>&, Particles<3>&,
                                   const NeighbourList<3>&);
+template Index keep_fluid_out_of_bodies<2>(const Params<2>&, const std::vector<BodyState<2>>&,
+                                           Particles<2>&);
+template Index keep_fluid_out_of_bodies<3>(const Params<3>&, const std::vector<BodyState<3>>&,
+                                           Particles<3>&);
 template std::vector<Vec<2>> body_corners<2>(const BodyModel<2>&, const BodyState<2>&);
 template std::vector<Vec<3>> body_corners<3>(const BodyModel<3>&, const BodyState<3>&);
 template Real body_signed_distance<2>(const BodyModel<2>&, const BodyState<2>&, const Vec<2>&);

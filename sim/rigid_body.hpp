@@ -51,6 +51,16 @@ template <int D>
 int body_wall_contact(const Params<D>& prm, std::vector<BodyState<D>>& states, Particles<D>& pa,
                       const NeighbourList<D>& nb);
 
+/// Safety net after the fluid has moved: a fluid particle that crossed a body's outer particle
+/// layer (deeper than d0/2 in its box; the
+/// passive-solid PPE lets the body's particles yield in the solve, and the rigid projection then
+/// takes that back, so at a sharp corner a fast particle can cut in) is put back on the nearest
+/// face, and its velocity into the body, relative to the body's surface, is removed. Returns how
+/// many particles it moved (reported per run: it should be rare).
+template <int D>
+Index keep_fluid_out_of_bodies(const Params<D>& prm, const std::vector<BodyState<D>>& states,
+                               Particles<D>& pa);
+
 /// The body's outline in the world: the corners of its box in order (2D: 4; 3D: 8, bottom face
 /// then top face).
 template <int D>

@@ -70,6 +70,7 @@ Params<D> make_params(const SceneSpec& spec) {
                    : b.motion == "prescribed" ? BodyMotion::Prescribed
                                               : BodyMotion::Free;
         m.density = b.density_ratio * p.rho0;
+        m.friction = b.friction;
         m.half_extent = 0.5 * (to_vec<D>(b.box.max) - to_vec<D>(b.box.min));
         m.prescribed_velocity = to_vec<D>(b.velocity);
         if constexpr (D == 2) m.prescribed_omega = b.angular_velocity[2];

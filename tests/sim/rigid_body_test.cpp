@@ -4,6 +4,7 @@
 #include <omp.h>
 
 #include <cmath>
+#include <limits>
 
 #include "isph_step.hpp"
 #include "rigid_body.hpp"
@@ -96,6 +97,60 @@ TEST(RigidBody, FloatingBodyHoldsItsArchimedesDraft) {
     const Real weight = 0.5 * 1000.0 * 0.2 * 0.1 * 9.81;
     EXPECT_NEAR(r.s.bodies[0].force.y(), weight, 0.005 * weight);
     EXPECT_LT(std::abs(r.s.bodies[0].orientation), 1e-6);
+}
+
+// the closest approach, over a run, of a fluid particle to a body's box (signed distance from the
+// box surface: negative inside; the box is the lattice cells of its particles, so a fluid
+// particle deeper than d0/2 has crossed the outer particle layer) and of a body particle to a
+// wall particle
+struct Clearances {
+    Real fluid_to_body = std::numeric_limits<Real>::infinity();
+    Real body_to_wall = std::numeric_limits<Real>::infinity();
+    void sample(const BodyRun& r) {
+        const Particles<2>& pa = r.s.particles;
+        for (std::size_t i = 0; i < pa.size(); ++i) {
+            if (pa.kind[i] == Kind::Fluid)
+                for (std::size_t b = 0; b < r.prm.bodies.size(); ++b)
+                    fluid_to_body = std::min(fluid_to_body, body_signed_distance<2>(
+                                                                r.prm.bodies[b], r.s.bodies[b], pa.x[i]));
+            if (pa.kind[i] != Kind::Solid) continue;
+            for (std::size_t w = 0; w < pa.size(); ++w)
+                if (pa.kind[w] == Kind::Wall)
+                    body_to_wall = std::min(body_to_wall, (pa.x[i] - pa.x[w]).norm());
+        }
+    }
+};
+
+// a box of density ratio 2 released in the water sinks, lands on the bed and rests there: the
+// contact holds its bottom particle row d0 above the floor's top layer (its box on the floor,
+// centre at half its height), the water around it settles, and the fluid's force on it is
+// its buoyancy rho0 g V; no fluid particle crosses the body's outer particle layer and no body
+// particle comes closer than 0.5 d0 to a wall particle, after any step
+TEST(RigidBody, HeavyBodySinksToTheBedAndRests) {
+    std::string t = with_body_box(fixed_body_scene(2.0), "[0.4, 0.08]", "[0.6, 0.14]");
+    t.replace(t.find("\"prescribed\""), 12, "\"free\"");
+    BodyRun r(t);
+    Clearances c;
+    Index pushed = 0, steps = 0;
+    r.run_to(1.5, [&](const StepReport& rep) {
+        c.sample(r);
+        pushed += rep.pushed_out;
+        ++steps;
+    });
+    const BodyState<2>& b = r.s.bodies[0];
+    EXPECT_NEAR(b.centre.y(), 0.03, 0.01 * 0.01) << "on the bed: centre at half the box height";
+    EXPECT_LT(b.velocity.norm(), 1e-3 * std::sqrt(9.81 * 0.2));
+    EXPECT_LT(std::abs(b.orientation), 1e-3);
+    const Real buoyancy = 1000.0 * 9.81 * 0.2 * 0.06;
+    EXPECT_NEAR(b.force.y(), buoyancy, 0.05 * buoyancy);
+    EXPECT_GE(c.fluid_to_body, -0.5 * 0.01) << "a fluid particle crossed the body's outer layer";
+    // the safety net that puts fluid back on the surface (keep_fluid_out_of_bodies) is for
+    // the odd particle cutting a corner: measured 0.0x per step here
+    const Real per_step = static_cast<Real>(pushed) / static_cast<Real>(steps);
+    std::printf("[ measure ] %lld fluid particles put back on the body over %lld steps\n",
+                static_cast<long long>(pushed), static_cast<long long>(steps));
+    EXPECT_LT(per_step, 0.5);
+    EXPECT_GE(c.body_to_wall, 0.5 * 0.01 - 1e-12);
 }
 
 // a body in an empty tank falls freely: against the time integrator's own free fall (the
