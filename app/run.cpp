@@ -147,9 +147,11 @@ struct StepStats {
     double closest_min = std::numeric_limits<double>::infinity();         // [m]
     double dt_min = std::numeric_limits<double>::infinity(), dt_max = 0;  // [s]
     int last_iterations = 0;
+    long long pushed_out = 0;  // fluid particles put back out of a body (safety net)
 
     void add(const StepReport& r) {
         ++solves;
+        pushed_out += r.pushed_out;
         iterations_sum += r.ppe.iterations;
         iterations_max = std::max(iterations_max, r.ppe.iterations);
         residual_max = std::max(residual_max, static_cast<double>(r.ppe.relative_residual));
@@ -384,6 +386,24 @@ class Driver {
         j["final_image_hash"] = final_hash_.empty() ? json(nullptr) : json(final_hash_);
         j["renderer"] = renderer_ ? json(renderer_->renderer_string()) : json(nullptr);
         if (range_) j["pressure_range"] = {range_->vmin, range_->vmax};
+        j["color_range"] = range_ ? json{range_->vmin, range_->vmax} : json(nullptr);
+        j["d0"] = spec_.d0;
+        j["view"] = {{"min", {settings_.view_min[0], settings_.view_min[1]}},
+                     {"max", {settings_.view_max[0], settings_.view_max[1]}}};
+        // what scripts/sheet.py needs besides the particle files: the bodies' boxes (their
+        // poses are in bodies.csv) and the resolved figure block
+        json bodies = json::array();
+        for (const BodyModel<D>& b : prm_.bodies)
+            bodies.push_back({{"name", b.name}, {"half_extent", {b.half_extent[0], b.half_extent[1]}}});
+        j["bodies"] = bodies;
+        if (!prm_.bodies.empty()) j["fluid_pushed_out_of_bodies"] = stats_.pushed_out;
+        if (spec_.figure.present) {
+            const FigureSpec& f = spec_.figure;
+            j["figure"] = {{"times", f.times},        {"columns", f.columns},
+                           {"title", f.title},        {"width_px", f.width_px},
+                           {"color_by", f.color_by},  {"colormap", f.colormap},
+                           {"range", f.auto_range ? json("auto") : json{f.vmin, f.vmax}}};
+        }
         j["outputs"] = {
             {"frames", out_.frames ? json("frames/frame_NNNNN.png") : json(nullptr)},
             {"video", out_.video ? json(spec_.name + ".mp4") : json(nullptr)},

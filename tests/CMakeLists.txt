@@ -27,3 +27,8 @@ if(ISPH_APP_TESTS)
   add_dependencies(isph_app_tests isph-render isph-compare)
   gtest_discover_tests(isph_app_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1200)
 endif()
+# scripts/sheet.py (matplotlib snapshot sheets) end to end
+add_test(NAME Sheet.DamBreakTinyMakesAPrintSheet
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/sheet_test.sh $<TARGET_FILE:isph-render>
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test_output/sheet)
+set_tests_properties(Sheet.DamBreakTinyMakesAPrintSheet PROPERTIES TIMEOUT 300)

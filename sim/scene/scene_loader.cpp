@@ -4,6 +4,7 @@
 #include "scene/scene_loader.hpp"
 
 #include <cerrno>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -165,6 +166,7 @@ BodySpec read_body(JsonReader& r, const SceneSpec& s, const std::vector<BodySpec
     }
     b.density_ratio = r.number("density_ratio", NumberRange::open(0.0, 1000.0));
     b.motion = r.string_or("motion", b.motion, kBodyMotions);
+    b.friction = r.number_or("friction", b.friction, NumberRange::closed(0.0, 10.0));
     b.velocity = r.vector_or("velocity", b.velocity, dim);
     if (dim == 2) {
         b.angular_velocity[2] = r.number_or("angular_velocity", 0.0);
@@ -360,6 +362,53 @@ RenderSpec read_render(JsonReader& r, int dim) {
     return rs;
 }
 
+FigureSpec read_figure(JsonReader& r, const SceneSpec& s) {
+    FigureSpec f;
+    f.present = true;
+    JsonValue times = r.get("times", "a non-empty array of output times [s]");
+    const json& v = times.json();
+    if (!v.is_array() || v.empty()) times.fail_expected("a non-empty array of output times [s]");
+    const double dt_out = s.time.output_interval;
+    for (std::size_t k = 0; k < v.size(); ++k) {
+        const double t = v[k].is_number() ? v[k].get<double>() : -1.0;
+        const double n = t / dt_out;
+        const bool on_output = std::abs(n - std::round(n)) <= 1e-9 * std::max(1.0, n);
+        // a time past time.end is allowed: a run cut short (--set time.end, --end-time) shows
+        // the panels it reached, and scripts/sheet.py says which it left out
+        if (!v[k].is_number() || t < 0 || !on_output || (k > 0 && !(t > f.times.back()))) {
+            times.fail_expected("ascending output times >= 0, each a multiple of " +
+                                std::string("time.output_interval = ") + format_number(dt_out) +
+                                " (entry " + std::to_string(k) + " is " + v[k].dump() + ")");
+        }
+        f.times.push_back(t);
+    }
+    f.columns = r.integer_or("columns", 0, NumberRange::closed(0, 12));
+    f.title = r.string_or("title", s.name);
+    f.width_px = r.integer_or("width_px", f.width_px, NumberRange::closed(600, 12000));
+    f.color_by = r.string_or("color_by", s.render.color_by, kColorBy);
+    f.colormap = r.string_or("colormap", s.render.colormap, kColormaps);
+    f.auto_range = s.render.auto_range;
+    f.vmin = s.render.vmin;
+    f.vmax = s.render.vmax;
+    if (std::optional<JsonValue> range = r.find("range")) {
+        const json& rv = range->json();
+        if (rv.is_string() && rv == "auto") {
+            f.auto_range = true;
+        } else if (rv.is_array() && rv.size() == 2 && rv[0].is_number() && rv[1].is_number() &&
+                   rv[0].get<double>() < rv[1].get<double>()) {
+            f.auto_range = false;
+            f.vmin = rv[0].get<double>();
+            f.vmax = rv[1].get<double>();
+        } else {
+            range->fail_expected("\"auto\" or [vmin, vmax] with vmin < vmax");
+        }
+    }
+    if (!s.output.particles)
+        r.fail_expected("times", "output.particles = true: the sheet is drawn from the particle files");
+    r.finish();
+    return f;
+}
+
 OutputSpec read_output(JsonReader& r) {
     OutputSpec o;
     o.frames = r.boolean_or("frames", o.frames);
@@ -406,6 +455,7 @@ SceneSpec read_scene(const json& doc, const std::string& source) {
         s.render = read_render(*r, dim);
     }
     if (std::optional<JsonReader> r = top.optional_object("output")) s.output = read_output(*r);
+    if (std::optional<JsonReader> r = top.optional_object("figure")) s.figure = read_figure(*r, s);
     top.finish();
     return s;
 }

@@ -31,6 +31,7 @@ struct BodySpec {
     std::string name;              // /bodies/N/name (unique)
     BoxSpec box;                   // /bodies/N/box: the body's box at t = 0 [m]
     double density_ratio = 1.0;    // body / fluid density [-]
+    double friction = 0.5;         // Coulomb coefficient of the contact with walls [-]
     std::string motion = "free";   // "free" | "vertical" | "prescribed"
     Vec3d velocity{0, 0, 0};       // initial velocity (prescribed: the velocity) [m/s]
     Vec3d angular_velocity{0, 0, 0};  // 2D: z component only (first entry) [rad/s]
@@ -98,6 +99,19 @@ struct RenderSpec {
     BoxSpec view;
 };
 
+/// `figure`: a snapshot sheet (scripts/sheet.py) of the particle outputs at chosen times.
+struct FigureSpec {
+    bool present = false;
+    std::vector<double> times;   // [s], ascending, each an output time (a multiple of the interval)
+    int columns = 0;             // 0: as many as fit a row of at most 3
+    std::string title;           // default: the scene's name
+    int width_px = 2400;         // sheet width [px] (print: >= 2400)
+    std::string color_by;        // default: render.color_by
+    std::string colormap;        // default: render.colormap
+    bool auto_range = true;      // default: render.range
+    double vmin = 0.0, vmax = 1.0;
+};
+
 struct OutputSpec {
     bool frames = true;
     bool video = true;
@@ -121,6 +135,7 @@ struct SceneSpec {
     std::vector<ProbeSpec> probes;
     RenderSpec render;
     OutputSpec output;
+    FigureSpec figure;
 };
 
 }  // namespace isph

@@ -153,6 +153,23 @@ TEST(SceneLoader, FullSceneReadsEverySection) {
     EXPECT_FALSE(s.output.particles);
 }
 
+TEST(SceneLoader, FigureBlockTakesTheRenderDefaults) {
+    const SceneSpec s = parse_scene_text(
+        patched(R"({"name": "fig", "render": {"colormap": "jet", "range": [0, 500]},
+                    "figure": {"times": [0, 0.5, 1.0], "columns": 3}})"),
+        "fig.json", {});
+    ASSERT_TRUE(s.figure.present);
+    EXPECT_EQ(s.figure.times, (std::vector<double>{0, 0.5, 1.0}));
+    EXPECT_EQ(s.figure.columns, 3);
+    EXPECT_EQ(s.figure.title, "fig");
+    EXPECT_EQ(s.figure.width_px, 2400);
+    EXPECT_EQ(s.figure.colormap, "jet");
+    EXPECT_EQ(s.figure.color_by, "pressure");
+    EXPECT_FALSE(s.figure.auto_range);
+    EXPECT_DOUBLE_EQ(s.figure.vmax, 500.0);
+    EXPECT_FALSE(parse_scene_text(kMinimal2d, "m.json", {}).figure.present);
+}
+
 TEST(SceneLoader, ThreeDimensionalVectorsHaveThreeEntries) {
     const std::string text = R"({
       "dimension": 3,
@@ -340,6 +357,19 @@ std::vector<BadScene> bad_scenes() {
             {"expected a non-empty array of objects, got []"}),
         bad("ObjectExpected", patched(R"({"physics": 3})"), "/physics",
             {"expected an object, got 3"}),
+        bad("FigureTimeNotAnOutputTime", patched(R"({"figure": {"times": [0.1, 0.125]}})"),
+            "/figure/times", {"each a multiple of time.output_interval = 0.05", "entry 1 is 0.125"}),
+        bad("FigureTimesNotAscending", patched(R"({"figure": {"times": [0.2, 0.1]}})"),
+            "/figure/times", {"ascending output times >= 0"}),
+        bad("FigureTimeNegative", patched(R"({"figure": {"times": [-0.05]}})"), "/figure/times",
+            {"entry 0 is -0.05"}),
+        bad("FigureWithoutParticleFiles",
+            patched(R"({"figure": {"times": [0.5]}, "output": {"particles": false}})"),
+            "/figure/times", {"output.particles = true"}),
+        bad("FigureBadRange", patched(R"({"figure": {"times": [0.5], "range": [3, 1]}})"),
+            "/figure/range", {"[vmin, vmax] with vmin < vmax"}),
+        bad("UnknownColorBy", patched(R"({"render": {"color_by": "vorticity"}})"),
+            "/render/color_by", {"\"pressure\"", "\"velocity\""}),
         bad_set("OverrideWithoutEquals", "time.end", "--set", "",
                 {"--set: override 'time.end': malformed"}),
         bad_set("OverrideEmptyPath", "=3", "--set", "", {"override '=3': malformed"}),

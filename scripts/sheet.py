@@ -1,0 +1,234 @@
+#!/usr/bin/python3
+"""Snapshot sheet of an isph run, like the paper's Figs. 2, 5, 6: panels at the times of the
+scene's `figure` block, one shared colour bar with units, axes in metres, panel labels and times,
+a title; PNG at print resolution.
+
+    /usr/bin/python3 scripts/sheet.py OUTPUT_DIR [--out SHEET.png]
+
+OUTPUT_DIR is what `isph-render SCENE --out OUTPUT_DIR` wrote: run.json (with the resolved
+figure block), particles.pvd with its .vtp files, bodies.csv if the scene has bodies.
+Exit 2 with a message naming the file when something is missing or malformed.
+"""
+import argparse
+import base64
+import csv
+import json
+import math
+import os
+import re
+import sys
+import xml.etree.ElementTree as ET
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+from matplotlib.collections import PatchCollection  # noqa: E402
+from matplotlib.patches import Polygon  # noqa: E402
+
+LABELS = {"pressure": "p [Pa]", "velocity": "|u| [m/s]", "density": "rho [kg/m$^3$]"}
+WALL_GREY = (150 / 255, 150 / 255, 150 / 255)
+BODY_LINE = (30 / 255, 30 / 255, 30 / 255)
+BODY_FILL = (215 / 255, 200 / 255, 170 / 255)
+
+
+class SheetError(Exception):
+    pass
+
+
+def read_json(path):
+    try:
+        with open(path) as f:
+            return json.load(f)
+    except (OSError, ValueError) as e:
+        raise SheetError(f"{path}: {e}")
+
+
+def read_vtp(path):
+    """The arrays of an isph .vtp file (inline binary, UInt64 header, little endian)."""
+    types = {"Float64": "<f8", "Int32": "<i4", "Int64": "<i8"}
+    try:
+        root = ET.parse(path).getroot()
+    except (OSError, ET.ParseError) as e:
+        raise SheetError(f"{path}: {e}")
+    arrays = {}
+    for da in root.iter("DataArray"):
+        name, fmt = da.get("Name"), da.get("format")
+        if fmt != "binary":
+            continue
+        raw = base64.b64decode("".join((da.text or "").split()))
+        n = int(np.frombuffer(raw[:8], "<u8")[0])
+        values = np.frombuffer(raw[8 : 8 + n], types[da.get("type")])
+        comps = int(da.get("NumberOfComponents", "1"))
+        arrays[name] = values.reshape(-1, comps) if comps > 1 else values
+    for key in ("Points", "pressure", "velocity", "density", "kind"):
+        if key not in arrays:
+            raise SheetError(f"{path}: no '{key}' array")
+    return arrays
+
+
+def pvd_files(out_dir):
+    path = os.path.join(out_dir, "particles.pvd")
+    try:
+        root = ET.parse(path).getroot()
+    except (OSError, ET.ParseError) as e:
+        raise SheetError(f"{path}: {e} (the figure needs output.particles = true)")
+    return [(float(d.get("timestep")), os.path.join(out_dir, d.get("file"))) for d in root.iter("DataSet")]
+
+
+def body_poses(out_dir):
+    """time -> list of (name, x, y, angle), from bodies.csv."""
+    path = os.path.join(out_dir, "bodies.csv")
+    poses = {}
+    if not os.path.exists(path):
+        return poses
+    with open(path) as f:
+        rows = list(csv.reader(f))
+    head = rows[0]
+    col = {re.sub(r" \[.*\]$", "", h): k for k, h in enumerate(head)}
+    for r in rows[1:]:
+        t = float(r[col["time"]])
+        poses.setdefault(t, []).append((r[col["body"]], float(r[col["x"]]), float(r[col["y"]]), float(r[col["angle"]])))
+    return poses
+
+
+def nearest(mapping_times, t):
+    best = min(mapping_times, key=lambda s: abs(s - t)) if mapping_times else None
+    return best if best is not None and abs(best - t) <= 1e-9 * max(1.0, abs(t)) + 1e-12 else None
+
+
+def field(arrays, color_by):
+    if color_by == "velocity":
+        return np.linalg.norm(arrays["velocity"], axis=1)
+    if color_by == "density":
+        return arrays["density"]
+    return arrays["pressure"]
+
+
+def auto_range(values, color_by):
+    """The renderer's rule (render/frame_builder.hpp): nearest-rank percentiles over the fluid."""
+    v = np.sort(values[np.isfinite(values)])
+    if v.size == 0:
+        return 0.0, 1.0
+    rank = lambda q: v[min(v.size - 1, max(1, math.ceil(q * v.size)) - 1)]
+    if color_by == "density":
+        lo, hi = rank(0.01), rank(0.99)
+        return (lo, hi) if hi > lo else (lo - 0.5, lo + 0.5)
+    hi = rank(0.99)
+    return 0.0, hi if hi > 0 else 1.0
+
+
+def make_sheet(out_dir, out_png):
+    run = read_json(os.path.join(out_dir, "run.json"))
+    fig_spec = run.get("figure")
+    if not fig_spec:
+        raise SheetError(f"{os.path.join(out_dir, 'run.json')}: no 'figure' block (add one to the scene: docs/scenes.md#figure)")
+    times = fig_spec["times"]
+    end = run.get("end_time")
+    if end is not None and any(t > end * (1 + 1e-12) for t in times):
+        # a run cut short on purpose (--end-time): the panels it reached
+        dropped = [t for t in times if t > end * (1 + 1e-12)]
+        times = [t for t in times if t <= end * (1 + 1e-12)]
+        print(f"sheet.py: the run ended at {end} s; leaving out the panels at {dropped} s", file=sys.stderr)
+        if not times:
+            raise SheetError(f"{os.path.join(out_dir, 'run.json')}: end_time {end} s is before every figure time")
+    files = pvd_files(out_dir)
+    by_time = {t: p for t, p in files}
+    chosen = []
+    for t in times:
+        s = nearest(list(by_time), t)
+        if s is None:
+            raise SheetError(f"{os.path.join(out_dir, 'particles.pvd')}: no particle file at t = {t} s (the run ended at {run.get('simulated_time')} s, status {run.get('status')})")
+        chosen.append((t, by_time[s]))
+    color_by = fig_spec["color_by"]
+    if color_by == "body":
+        color_by = "pressure"  # the particle files carry no body id; bodies are outlined anyway
+    data = [(t, read_vtp(p)) for t, p in chosen]
+    if fig_spec["range"] == "auto":
+        fluid_values = np.concatenate([field(a, color_by)[a["kind"] == 0] for _, a in data])
+        vmin, vmax = auto_range(fluid_values, color_by)
+        range_note = ", auto 0-p99" if color_by != "density" else ", auto p1-p99"
+    else:
+        vmin, vmax = fig_spec["range"]
+        range_note = ""
+    d0 = run["d0"]
+    view = run["view"]
+    x0, y0 = view["min"]
+    x1, y1 = view["max"]
+    n = len(data)
+    cols = fig_spec["columns"] or min(n, 3)
+    rows = math.ceil(n / cols)
+    dpi = 200
+    width_in = fig_spec["width_px"] / dpi
+    aspect = (y1 - y0) / (x1 - x0)
+    panel_w = (width_in * 0.86) / cols
+    height_in = rows * (panel_w * aspect + 0.55) + 0.7
+    fig = plt.figure(figsize=(width_in, height_in), dpi=dpi)
+    gs = fig.add_gridspec(rows, cols, left=0.06, right=0.88, top=1 - 0.55 / height_in, bottom=0.45 / height_in,
+                          wspace=0.12, hspace=0.45 / max(1.0, panel_w * aspect))
+    cmap = plt.get_cmap(fig_spec["colormap"])
+    norm = matplotlib.colors.Normalize(vmin=vmin, vmax=vmax)
+    poses = body_poses(out_dir)
+    halves = {b["name"]: b["half_extent"] for b in run.get("bodies", [])}
+    axes = []
+    for k, (t, a) in enumerate(data):
+        ax = fig.add_subplot(gs[k // cols, k % cols])
+        axes.append(ax)
+        ax.set_xlim(x0, x1)
+        ax.set_ylim(y0, y1)
+        ax.set_aspect("equal")
+        # disc diameter d0 in points: the axes' scale after layout
+        fig.canvas.draw_idle()
+        bbox = ax.get_window_extent()
+        pts_per_m = bbox.width / (x1 - x0) * 72.0 / dpi
+        size = (1.05 * d0 * pts_per_m) ** 2
+        xy, kind = a["Points"][:, :2], a["kind"]
+        walls, fluid = kind == 1, kind == 0
+        ax.scatter(xy[walls, 0], xy[walls, 1], s=size, c=[WALL_GREY], linewidths=0)
+        vals = field(a, color_by)
+        ax.scatter(xy[fluid, 0], xy[fluid, 1], s=size, c=vals[fluid], cmap=cmap, norm=norm, linewidths=0)
+        s = nearest(list(poses), t)
+        patches = []
+        for name, bx, by, ang in poses.get(s, []) if s is not None else []:
+            hx, hy = halves.get(name, (0, 0))
+            c, sn = math.cos(ang), math.sin(ang)
+            corners = [(bx + c * px - sn * py, by + sn * px + c * py) for px, py in ((-hx, -hy), (hx, -hy), (hx, hy), (-hx, hy))]
+            patches.append(Polygon(corners, closed=True))
+        if patches:
+            ax.add_collection(PatchCollection(patches, facecolor=BODY_FILL, edgecolor=BODY_LINE, linewidth=1.0, zorder=3))
+        ax.set_title(f"({chr(ord('a') + k)})  t = {t:.2f} s", loc="left", fontsize=9)
+        ax.tick_params(labelsize=7)
+        if k // cols == rows - 1:
+            ax.set_xlabel("x [m]", fontsize=8)
+        if k % cols == 0:
+            ax.set_ylabel("y [m]", fontsize=8)
+    cax = fig.add_axes([0.90, 0.45 / height_in + 0.05, 0.015, 1 - (0.55 + 0.45) / height_in - 0.1])
+    bar = fig.colorbar(matplotlib.cm.ScalarMappable(norm=norm, cmap=cmap), cax=cax)
+    bar.set_label(LABELS[color_by] + range_note, fontsize=9)
+    bar.ax.tick_params(labelsize=7)
+    fig.suptitle(fig_spec["title"], fontsize=12, y=1 - 0.15 / height_in)
+    tmp = out_png + ".tmp.png"
+    fig.savefig(tmp, dpi=dpi)
+    plt.close(fig)
+    os.replace(tmp, out_png)  # atomic: a killed run never leaves a half-written sheet
+    return out_png, n, (vmin, vmax)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("output_dir")
+    ap.add_argument("--out", help="sheet PNG (default OUTPUT_DIR/sheet.png)")
+    args = ap.parse_args()
+    out_png = args.out or os.path.join(args.output_dir, "sheet.png")
+    try:
+        path, n, rng = make_sheet(args.output_dir, out_png)
+    except SheetError as e:
+        print(f"sheet.py: {e}", file=sys.stderr)
+        return 2
+    print(f"{path}: {n} panels, colour range [{rng[0]:g}, {rng[1]:g}]")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

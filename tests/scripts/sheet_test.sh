@@ -1,0 +1,51 @@
+#!/usr/bin/env bash
+# scripts/sheet.py end to end: a tiny dam break with a figure block gives a print-size sheet
+# (>= 2400 px wide) whose four panels differ from each other (the flow moved), and bad input
+# exits 2 with a message naming the file.
+#   sheet_test.sh ISPH_RENDER SOURCE_DIR WORK_DIR
+set -euo pipefail
+render="$1"; src="$2"; work="$3"
+rm -rf "$work"; mkdir -p "$work"
+OMP_WAIT_POLICY=passive "$render" "$src/tests/golden/scenes/dam_break.json" --out "$work/run" \
+  --threads 1 --quiet --no-video --set output.particles=true \
+  --set 'figure={"times": [0.1, 0.2, 0.3, 0.4], "columns": 2, "title": "sheet test"}'
+line=$(/usr/bin/python3 "$src/scripts/sheet.py" "$work/run")
+echo "$line"
+[[ "$line" == *"4 panels"* ]] || { echo "FAIL: expected 4 panels"; exit 1; }
+/usr/bin/python3 - "$work/run/sheet.png" <<'PY'
+import sys
+import matplotlib.image as mpimg
+import numpy as np
+a = mpimg.imread(sys.argv[1])
+h, w = a.shape[:2]
+assert w >= 2400, f"sheet is {w} px wide, expected >= 2400"
+# the four panels (2 x 2) hold different pictures: compare their non-white pixel counts by row
+rgb = a[..., :3]
+ink = (rgb.sum(axis=2) < 2.9)
+top, bottom = ink[: h // 2], ink[h // 2 :]
+left, right = slice(0, int(0.44 * w)), slice(int(0.44 * w), int(0.88 * w))
+panels = [top[:, left], top[:, right], bottom[:, left], bottom[:, right]]
+counts = [int(p.sum()) for p in panels]
+assert min(counts) > 10000, f"a panel is nearly empty: {counts}"
+assert len({p.tobytes() for p in panels}) == 4, "two panels are identical"
+# a colour bar: a column right of the panels with many distinct colours
+bar = rgb[h // 4 : 3 * h // 4, int(0.9 * w) : int(0.92 * w)].reshape(-1, 3)
+assert len({tuple(np.round(c, 2)) for c in bar}) > 50, "no colour bar"
+print(f"sheet {w}x{h}, panel ink {counts}")
+PY
+# bad input: a folder without run.json
+set +e
+/usr/bin/python3 "$src/scripts/sheet.py" "$work/nothing" 2> "$work/err.txt"
+code=$?
+set -e
+[ "$code" -eq 2 ] || { echo "FAIL: exit $code for a missing run.json, expected 2"; exit 1; }
+grep -q "nothing/run.json" "$work/err.txt" || { echo "FAIL: message does not name the file"; cat "$work/err.txt"; exit 1; }
+# bad input: a run without a figure block
+OMP_WAIT_POLICY=passive "$render" "$src/tests/golden/scenes/still_water.json" --out "$work/nofig" \
+  --threads 1 --quiet --no-video --set output.particles=true
+set +e
+/usr/bin/python3 "$src/scripts/sheet.py" "$work/nofig" 2> "$work/err2.txt"
+code=$?
+set -e
+[ "$code" -eq 2 ] && grep -q "no 'figure' block" "$work/err2.txt" || { echo "FAIL: no-figure run"; cat "$work/err2.txt"; exit 1; }
+echo "sheet test passed"
