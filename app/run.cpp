@@ -180,7 +180,9 @@ class Driver {
         out_.root = opt.out_dir.empty() ? fs::path(default_out_dir(spec)) : fs::path(opt.out_dir);
         out_.frames = spec.output.frames;
         out_.video = spec.output.video && !opt.no_video;
-        out_.particles = spec.output.particles;
+        // a figure block needs the particle files of its times, written even when the scene
+        // asks for no others
+        out_.particles = spec.output.particles || spec.figure.present;
         out_.probes = !spec.probes.empty();
         render_ = out_.frames || out_.video || opt.want_hash;
     }
@@ -254,7 +256,7 @@ class Driver {
                 out_times_.video += seconds_since(t0);
             }
         }
-        if (out_.particles) {
+        if (out_.particles && (spec_.output.particles || is_figure_time(state_.time))) {
             const Clock::time_point t0 = Clock::now();
             write_vtp<D>(out_.vtp(k), state_.particles, summation_density(), state_.time);
             pvd_.push_back({state_.time, out_.vtp_relative(k)});
@@ -275,6 +277,12 @@ class Driver {
         }
         ++frames_;
         progress_.update(state_.time, state_.step, k, stats_.last_iterations, true);
+    }
+
+    bool is_figure_time(double t) const {
+        for (double f : spec_.figure.times)
+            if (std::abs(f - t) <= 1e-9 * std::max(1.0, std::abs(f))) return true;
+        return false;
     }
 
     // each body's box at its current pose, in x-y

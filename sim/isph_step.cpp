@@ -233,7 +233,11 @@ StepReport advance(const Params<D>& prm, SimState<D>& s, StepWorkspace<D>& ws, R
     }
     for_each_index(n, [&](Index i) {
         const Index r = ws.ppe.row_of_particle[i];
-        if (r >= 0) pa.p[i] = ws.p_rows[r];
+        if (r >= 0)
+            pa.p[i] = prm.clamp_negative_pressure && pa.kind[i] == Kind::Fluid &&
+                              ws.near_surface[i]
+                          ? std::max<Real>(0.0, ws.p_rows[r])
+                          : ws.p_rows[r];
         else if (pa.kind[i] != Kind::Wall || !mirror) pa.p[i] = 0;  // P = 0 rows
     });
     rep.times.ppe_solve = since(t0);

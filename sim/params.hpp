@@ -61,6 +61,16 @@ struct Params {
     // applied in the rigid update; false: the paper's passive solid, whose pressure grows with
     // the body's own density and so drives a flow along its vertical faces (see rigid_body.hpp)
     bool hydrostatic_bodies = true;
+    // the air cannot pull on the water: where the solve gives P < 0 within 2h of the free
+    // surface (flow separating at a corner, the water leaving a falling box) the fluid takes
+    // P = 0 instead; without it such a particle, sucked towards its P = 0 neighbours, is shot
+    // out of the surface (measured: the Scott Russell drop fails at t = 0.3 s, at 1e5 m/s).
+    // Deeper in the water a negative pressure is left alone: it is part of the incompressible
+    // solution (clamping it everywhere lets the dam break's particles pair up). Off by default,
+    // in both presets: near the surface of the dam break it also lets particles pair up (closest
+    // pair 0.16 d0 at t = 0.3 s against 0.21 d0 without), so a scene turns it on where water
+    // leaves a body (scenes/scott_russell.json)
+    bool clamp_negative_pressure = false;
     FreeSurfaceParams free_surface;
     ShiftingParams shifting;
     PpeParams ppe;

@@ -45,8 +45,15 @@ void body_gravity(const Params<D>& prm, const Particles<D>& pa, const NeighbourL
             for (Index k = nb.begin(i); k < nb.end(i); ++k)
                 if (pa.kind[nb.j[k]] == Kind::Fluid) line = std::max(line, pa.x[nb.j[k]].dot(up));
         const Vec<D> g_wet = (prm.rho0 / model.density) * prm.g;
+        // wet: below the waterline, or touching fluid (a body entering the water from above
+        // meets it with its lowest layer before the water beside it has risen; a contact closer
+        // than the lattice's diagonal, 1.1 d0, leaves the rows above a floating body's
+        // waterline dry)
+        const Real touch2 = (1.1 * prm.d0) * (1.1 * prm.d0);
         for (Index i : model.particles) {
-            const bool wet = pa.x[i].dot(up) <= line + 0.5 * prm.d0;
+            bool wet = pa.x[i].dot(up) <= line + 0.5 * prm.d0;
+            for (Index k = nb.begin(i); k < nb.end(i) && !wet; ++k)
+                wet = pa.kind[nb.j[k]] == Kind::Fluid && nb.pair[k].r * nb.pair[k].r < touch2;
             g_body[i] = wet ? g_wet : Vec<D>::Zero();
             dry[i] = !wet;
         }

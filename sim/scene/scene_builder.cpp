@@ -19,6 +19,7 @@ ResolvedMethod resolve_method(const MethodSpec& m, int dimension) {
                            : FreeSurfaceParams{FreeSurfaceCriterion::DivR, dimension == 2 ? 1.6 : 2.4};
     r.shifting = ShiftingParams{!paper, 2.0, 0.2};
     r.hydrostatic_bodies = !paper;
+    r.clamp_negative_pressure = false;  // a scene's choice (see params.hpp)
     if (m.wall_pressure)
         r.wall_pressure = *m.wall_pressure == "ppe_unknowns" ? WallPressure::PpeUnknowns
                                                              : WallPressure::MirrorNeumann;
@@ -27,6 +28,7 @@ ResolvedMethod resolve_method(const MethodSpec& m, int dimension) {
                                                          : GradientForm::CorrectedDifference;
     if (m.laplacian_correction) r.laplacian_correction = *m.laplacian_correction;
     if (m.hydrostatic_bodies) r.hydrostatic_bodies = *m.hydrostatic_bodies;
+    if (m.clamp_negative_pressure) r.clamp_negative_pressure = *m.clamp_negative_pressure;
     if (m.free_surface) {
         r.free_surface.criterion = m.free_surface->criterion == "density"
                                        ? FreeSurfaceCriterion::Density
@@ -56,6 +58,7 @@ Params<D> make_params(const SceneSpec& spec) {
     p.free_surface = m.free_surface;
     p.shifting = m.shifting;
     p.hydrostatic_bodies = m.hydrostatic_bodies;
+    p.clamp_negative_pressure = m.clamp_negative_pressure;
     p.ppe = PpeParams{spec.solver.type, spec.solver.tolerance, spec.solver.max_iterations};
     p.cfl = spec.time.cfl;
     p.dt_max = spec.time.dt_max;

@@ -15,6 +15,7 @@ struct ResolvedMethod {
     FreeSurfaceParams free_surface;
     ShiftingParams shifting;
     bool hydrostatic_bodies;
+    bool clamp_negative_pressure;
 };
 ResolvedMethod resolve_method(const MethodSpec& m, int dimension);
 

@@ -259,6 +259,7 @@ MethodSpec read_method(JsonReader& r, int dim) {
     m.pressure_gradient = r.optional_string("pressure_gradient", kPressureGradients);
     m.laplacian_correction = r.optional_boolean("laplacian_correction");
     m.hydrostatic_bodies = r.optional_boolean("hydrostatic_bodies");
+    m.clamp_negative_pressure = r.optional_boolean("clamp_negative_pressure");
     if (std::optional<JsonReader> fs = r.optional_object("free_surface")) {
         m.free_surface = read_free_surface(*fs, m.preset, dim);
     }
@@ -403,8 +404,6 @@ FigureSpec read_figure(JsonReader& r, const SceneSpec& s) {
             range->fail_expected("\"auto\" or [vmin, vmax] with vmin < vmax");
         }
     }
-    if (!s.output.particles)
-        r.fail_expected("times", "output.particles = true: the sheet is drawn from the particle files");
     r.finish();
     return f;
 }

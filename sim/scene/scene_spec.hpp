@@ -63,6 +63,7 @@ struct MethodSpec {
     std::optional<std::string> pressure_gradient;  // "corrected_difference" | "symmetric"
     std::optional<bool> laplacian_correction;      // consistent Laplacian on truncated support
     std::optional<bool> hydrostatic_bodies;        // bodies hold the fluid's hydrostatic pressure
+    std::optional<bool> clamp_negative_pressure;   // fluid pressure below 0 set to 0 after the solve
     std::optional<FreeSurfaceSpec> free_surface;
     std::optional<ShiftingSpec> shifting;
 };

@@ -7,8 +7,11 @@ set -euo pipefail
 render="$1"; src="$2"; work="$3"
 rm -rf "$work"; mkdir -p "$work"
 OMP_WAIT_POLICY=passive "$render" "$src/tests/golden/scenes/dam_break.json" --out "$work/run" \
-  --threads 1 --quiet --no-video --set output.particles=true \
+  --threads 1 --quiet --no-video --set output.particles=false \
   --set 'figure={"times": [0.1, 0.2, 0.3, 0.4], "columns": 2, "title": "sheet test"}'
+# output.particles = false: only the figure's times were written
+n=$(ls "$work/run/particles" | wc -l)
+[ "$n" -eq 4 ] || { echo "FAIL: expected the 4 particle files of the figure times, got $n"; exit 1; }
 line=$(/usr/bin/python3 "$src/scripts/sheet.py" "$work/run")
 echo "$line"
 [[ "$line" == *"4 panels"* ]] || { echo "FAIL: expected 4 panels"; exit 1; }
