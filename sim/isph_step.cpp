@@ -220,8 +220,8 @@ StepReport advance(const Params<D>& prm, SimState<D>& s, StepWorkspace<D>& ws, R
     const Index rows = ws.ppe.A.rows;
     ws.p_rows.resize(static_cast<std::size_t>(rows));
     for_each_index(rows, [&](Index r) { ws.p_rows[r] = pa.p[ws.ppe.particle_of_row[r]]; });
-    rep.ppe = solve_jacobi_pcg(ws.ppe.A, ws.ppe.b, ws.p_rows, prm.ppe.tolerance,
-                               prm.ppe.max_iterations);
+    rep.ppe = solve_ppe(prm.ppe.solver, ws.ppe.A, ws.ppe.b, ws.p_rows, prm.ppe.tolerance,
+                        prm.ppe.max_iterations);
     if (!rep.ppe.converged) {
         std::ostringstream o;
         o << "pressure Poisson solve (" << prm.ppe.solver << ", " << rows

@@ -20,4 +20,15 @@ struct SolveReport {
 SolveReport solve_jacobi_pcg(const CsrMatrix& A, std::span<const Real> b, std::span<Real> p,
                              Real tolerance, int max_iterations);
 
+/// The same CG with an incomplete Cholesky preconditioner (Eigen's IncompleteCholesky: AMD
+/// ordering, diagonal scaling, set up on every call). Sequential factor and triangular solves,
+/// fixed-order dots: bit-identical for any thread count. Falls back to Jacobi-PCG if the
+/// factorisation fails.
+SolveReport solve_ic_pcg(const CsrMatrix& A, std::span<const Real> b, std::span<Real> p,
+                         Real tolerance, int max_iterations);
+
+/// The solver named by solver.type: "jacobi-pcg" (the paper's, the reference) or "ic-pcg".
+SolveReport solve_ppe(const std::string& solver, const CsrMatrix& A, std::span<const Real> b,
+                      std::span<Real> p, Real tolerance, int max_iterations);
+
 }  // namespace isph

@@ -96,3 +96,36 @@ TEST(PpeSolver, BitIdenticalForOneAndTwoThreads) {
 
 }  // namespace
 }  // namespace isph
+
+namespace isph {
+namespace {
+
+// IC-PCG: the same solution as Jacobi-PCG to the tolerance, in fewer iterations (measured: 88
+// against 161 on this 5-point matrix, where AMD ordering weakens IC(0); 29 against 145 on the
+// dam break's SPH matrices), bit-identical for 1 and 2 threads, and chosen by name
+TEST(PpeSolverIc, SameSolutionInFewerIterationsAndBitIdentical) {
+    const CsrMatrix A = poisson(90);
+    const std::vector<Real> b = rhs(A.rows);
+    std::vector<Real> pj(A.rows, 0.0), p1(A.rows, 0.0), p2(A.rows, 0.0);
+    const SolveReport jac = solve_jacobi_pcg(A, b, pj, 1e-10, 5000);
+    const int saved = omp_get_max_threads();
+    omp_set_num_threads(1);
+    const SolveReport ic = solve_ic_pcg(A, b, p1, 1e-10, 5000);
+    omp_set_num_threads(2);
+    solve_ppe("ic-pcg", A, b, p2, 1e-10, 5000);
+    omp_set_num_threads(saved);
+    ASSERT_TRUE(jac.converged);
+    ASSERT_TRUE(ic.converged);
+    EXPECT_LE(ic.relative_residual, 1e-10);
+    EXPECT_LT(3 * ic.iterations, 2 * jac.iterations) << ic.iterations << " vs " << jac.iterations;
+    double err = 0, nrm = 0;
+    for (Index i = 0; i < A.rows; ++i) {
+        err = std::max(err, std::abs(p1[i] - pj[i]));
+        nrm = std::max(nrm, std::abs(pj[i]));
+    }
+    EXPECT_LE(err / nrm, 1e-8);
+    EXPECT_EQ(0, std::memcmp(p1.data(), p2.data(), p1.size() * sizeof(Real)));
+}
+
+}  // namespace
+}  // namespace isph
