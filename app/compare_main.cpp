@@ -17,6 +17,7 @@
 #include <system_error>
 #include <vector>
 
+#include "app/cli_checks.hpp"
 #include "render/image_compare.hpp"
 #include "render/output_error.hpp"
 #include "render/png_writer.hpp"
@@ -40,28 +41,9 @@ struct Settings {
     bool quiet = false;    // print only failing pairs and the total
 };
 
-const CLI::Validator kTolerance(
-    [](std::string& v) -> std::string {
-        try {
-            std::size_t used = 0;
-            const long n = std::stol(v, &used);
-            if (used == v.size() && n >= 0 && n <= 255) return {};
-        } catch (const std::exception&) {
-        }
-        return "expected an integer in [0, 255], got '" + v + "'";
-    },
-    "0..255");
-const CLI::Validator kFraction(
-    [](std::string& v) -> std::string {
-        try {
-            std::size_t used = 0;
-            const double f = std::stod(v, &used);
-            if (used == v.size() && f >= 0 && f <= 1) return {};
-        } catch (const std::exception&) {
-        }
-        return "expected a fraction in [0, 1], got '" + v + "'";
-    },
-    "0..1");
+const CLI::Validator kTolerance = isph::cli::integer_in(0, 255, "0..255");
+const CLI::Validator kFraction = isph::cli::number_where(
+    [](double f) { return f >= 0 && f <= 1; }, "a fraction in [0, 1]", "0..1");
 
 std::string quoted_path(const fs::path& p) { return "'" + p.string() + "'"; }
 

@@ -5,6 +5,8 @@
 //   2  bad input: scene file (InputError), output not writable (OutputError), bad flags
 //   3  numerical failure (SimulationDiverged), with the diagnosis and the command to reproduce
 #include <CLI/CLI.hpp>
+
+#include "app/cli_checks.hpp"
 #include <cmath>
 #include <cstdio>
 #include <exception>
@@ -43,28 +45,9 @@ std::string shell_line(int argc, char** argv) {
 }
 
 // flag value checks with messages in the project's "expected ..., got ..." form
-const CLI::Validator kPositiveSeconds(
-    [](std::string& v) -> std::string {
-        try {
-            std::size_t used = 0;
-            const double t = std::stod(v, &used);
-            if (used == v.size() && std::isfinite(t) && t > 0) return {};
-        } catch (const std::exception&) {
-        }
-        return "expected a number of seconds > 0, got '" + v + "'";
-    },
-    "T > 0");
-const CLI::Validator kThreadCount(
-    [](std::string& v) -> std::string {
-        try {
-            std::size_t used = 0;
-            const long n = std::stol(v, &used);
-            if (used == v.size() && n >= 1 && n <= 4096) return {};
-        } catch (const std::exception&) {
-        }
-        return "expected an integer in [1, 4096], got '" + v + "'";
-    },
-    "N >= 1");
+const CLI::Validator kPositiveSeconds = isph::cli::number_where(
+    [](double t) { return t > 0; }, "a number of seconds > 0", "T > 0");
+const CLI::Validator kThreadCount = isph::cli::integer_in(1, 4096, "N >= 1");
 
 }  // namespace
 
