@@ -4,6 +4,8 @@
 #include <CLI/CLI.hpp>
 #include <cmath>
 #include <exception>
+#include <iostream>
+#include <optional>
 #include <string>
 
 namespace isph::cli {
@@ -38,6 +40,24 @@ CLI::Validator number_where(Ok ok, const std::string& expected, const std::strin
             return "expected " + expected + ", got '" + v + "'";
         },
         label);
+}
+
+/// Parses the command line; returns the exit code when the program should stop here (help or
+/// version printed: 0; a parse error, reported on stderr with a pointer to --help:
+/// `bad_input`), nothing when it should go on.
+inline std::optional<int> parse(CLI::App& app, int argc, char** argv, const std::string& prog,
+                                int bad_input) {
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForVersion& e) {
+        return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        std::cerr << prog << ": " << e.what() << "\nRun '" << prog << " --help' for the usage.\n";
+        return bad_input;
+    }
+    return std::nullopt;
 }
 
 }  // namespace isph::cli

@@ -214,16 +214,8 @@ int main(int argc, char** argv) {
         ->type_name("OUT");
     app.add_flag("--quiet", s.quiet, "Print only failing pairs and the total line");
 
-    try {
-        app.parse(argc, argv);
-    } catch (const CLI::CallForHelp& e) {
-        return app.exit(e);
-    } catch (const CLI::CallForVersion& e) {
-        return app.exit(e);
-    } catch (const CLI::ParseError& e) {
-        std::cerr << "isph-compare: " << e.what() << "\nRun 'isph-compare --help' for the usage.\n";
-        return kExitBadInput;
-    }
+    if (const std::optional<int> stop = isph::cli::parse(app, argc, argv, "isph-compare", kExitBadInput))
+        return *stop;
 
     int code = kExitBadInput;
     try {

@@ -90,16 +90,8 @@ int main(int argc, char** argv) {
     app.add_flag("--print-hash", print_hash,
                  "Print the hash of the last rendered frame's pixels on stdout");
 
-    try {
-        app.parse(argc, argv);
-    } catch (const CLI::CallForHelp& e) {
-        return app.exit(e);
-    } catch (const CLI::CallForVersion& e) {
-        return app.exit(e);
-    } catch (const CLI::ParseError& e) {
-        std::cerr << "isph-render: " << e.what() << "\nRun 'isph-render --help' for the usage.\n";
-        return kExitBadInput;
-    }
+    if (const std::optional<int> stop = isph::cli::parse(app, argc, argv, "isph-render", kExitBadInput))
+        return *stop;
 
     const std::string command = shell_line(argc, argv);
     std::string resolved_out = out_dir;
