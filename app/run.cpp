@@ -197,7 +197,7 @@ class Driver {
         if (out_.video)
             video_ = std::make_unique<render::VideoWriter>(out_.video_file(spec_.name),
                                                            renderer_->width(), renderer_->height(),
-                                                           spec_.render.fps);
+                                                           spec_.render.fps, spec_.render.video_crf);
         initialise<D>(prm_, state_, ws_);
         try {
             write_outputs(0);

@@ -168,7 +168,10 @@ StepReport advance(const Params<D>& prm, SimState<D>& s, StepWorkspace<D>& ws, R
     rep.times.density = since(t0);
 
     // 3. time step from the CFL, force and viscous limits, landing on the output time
-    const Real dt = land_on(s.time, stable_dt(prm, max_speed(pa)), t_next);
+    const Real a_max = parallel_max(n, 0.0, [&](Index i) {
+        return pa.kind[i] == Kind::Fluid ? s.grad_p[i].norm() / pa.rho_ref[i] : 0.0;
+    });
+    const Real dt = land_on(s.time, stable_dt(prm, max_speed(pa), a_max), t_next);
     rep.dt = dt;
 
     // 4. predictor, eq. (2.15): u* = u^n + dt (nu lap u + g); walls keep their velocity; body

@@ -354,6 +354,7 @@ RenderSpec read_render(JsonReader& r, int dim) {
         }
     }
     rs.fps = r.integer_or("fps", rs.fps, NumberRange::closed(1, 240));
+    rs.video_crf = r.integer_or("video_crf", rs.video_crf, NumberRange::closed(0, 51));
     if (std::optional<JsonReader> view = r.optional_object("view")) {
         rs.view = read_box(*view, dim);
         view->finish();

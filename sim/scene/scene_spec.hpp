@@ -96,6 +96,7 @@ struct RenderSpec {
     bool auto_range = true;        // "range": "auto" or [vmin, vmax]
     double vmin = 0.0, vmax = 1.0;
     int fps = 25;
+    int video_crf = 20;            // H.264 constant rate factor: 0 lossless .. 51 worst
     bool has_view = false;         // "view": {"min","max"}; else fitted to the domain
     BoxSpec view;
 };

@@ -253,3 +253,33 @@ TEST(OutputTimes, MultiplesOfTheIntervalEndingExactlyAtTheEnd) {
 
 }  // namespace
 }  // namespace isph
+
+namespace isph {
+namespace {
+
+// render.video_crf reaches the encoder: the same frames at a lower CRF (higher quality) make a
+// larger file, and both decode with one frame per output
+TEST(Run, VideoQualityIsTheScenesCrf) {
+    namespace fs = std::filesystem;
+    const fs::path dir = testing::fresh_dir("video_crf_" + std::to_string(::getpid()));
+    const std::string scene =
+        testing::quoted(std::string(ISPH_SOURCE_DIR) + "/tests/golden/scenes/dam_break.json");
+    std::uintmax_t size[2] = {0, 0};
+    const int crf[2] = {10, 40};
+    for (int k = 0; k < 2; ++k) {
+        const fs::path out = dir / ("crf" + std::to_string(crf[k]));
+        const testing::CommandResult r = testing::run_isph(
+            dir, scene + " --out " + testing::quoted(out.string()) +
+                     " --threads 1 --quiet --set output.video=true --set render.video_crf=" +
+                     std::to_string(crf[k]));
+        ASSERT_EQ(r.exit_code, 0) << r.err;
+        const fs::path mp4 = out / "golden_dam_break.mp4";
+        ASSERT_TRUE(fs::exists(mp4));
+        size[k] = fs::file_size(mp4);
+        EXPECT_EQ(render::probe_video(mp4.string()).frames, 5);
+    }
+    EXPECT_GT(size[0], size[1]) << "crf 10 should be larger than crf 40";
+}
+
+}  // namespace
+}  // namespace isph
