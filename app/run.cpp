@@ -197,7 +197,10 @@ class Driver {
         if (out_.video)
             video_ = std::make_unique<render::VideoWriter>(out_.video_file(spec_.name),
                                                            renderer_->width(), renderer_->height(),
-                                                           spec_.render.fps, spec_.render.video_crf);
+                                                           spec_.render.fps, spec_.render.video_crf,
+                                                           // about half the encode time of
+                                                           // "medium" for plots (measured)
+                                                           "faster");
         initialise<D>(prm_, state_, ws_);
         try {
             write_outputs(0);
