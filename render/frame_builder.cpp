@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "colormap.hpp"
+#include "surface_line.hpp"
 
 namespace isph::render {
 
@@ -41,6 +42,25 @@ FrameSettings frame_settings(const SceneSpec& spec) {
         f.view_max[d] = static_cast<float>(view.max[d]);
     }
     f.particle_radius = static_cast<float>(0.5 * 1.05 * spec.d0);
+    f.d0 = static_cast<float>(spec.d0);
+    f.surface_line = spec.render.free_surface_line;
+    if (spec.dimension == 2 && spec.render.walls == "geometry") {
+        // the dummy layers: ceil(3h / d0) lattice rows outside a tank's box, or a block's box
+        const double h = spec.physics.h_over_d0 * spec.d0;
+        const double t = std::ceil(3.0 * h / spec.d0 - 1e-9) * spec.d0;
+        for (const WallSpec& w : spec.walls) {
+            const float x0 = static_cast<float>(w.box.min[0]), y0 = static_cast<float>(w.box.min[1]);
+            const float x1 = static_cast<float>(w.box.max[0]), y1 = static_cast<float>(w.box.max[1]);
+            const float tf = static_cast<float>(t);
+            if (w.type == "box") {
+                f.wall_rects.push_back({x0, y0, x1, y1});
+            } else {
+                f.wall_rects.push_back({x0 - tf, y0 - tf, x1 + tf, y0});  // bed
+                f.wall_rects.push_back({x0 - tf, y0, x0, y1});            // left
+                f.wall_rects.push_back({x1, y0, x1 + tf, y1});            // right
+            }
+        }
+    }
     return f;
 }
 
@@ -152,7 +172,10 @@ Frame build_frame(const FrameSettings& settings, const SimState<D>& s, const Pre
     const float r = settings.particle_radius;
     f.discs.reserve(pa.size());
     const bool outlines = D == 2 && !bodies.empty();
+    const bool wall_geometry = D == 2 && !settings.wall_rects.empty();
+    for (const auto& w : settings.wall_rects) f.rects.push_back({w[0], w[1], w[2], w[3], kWallColor});
     for (Index i : order) {
+        if (wall_geometry && pa.kind[i] == Kind::Wall) continue;  // drawn as rectangles
         if (outlines && pa.kind[i] == Kind::Solid) continue;  // drawn from the geometry below
         Rgba c = kWallColor;
         if (pa.kind[i] == Kind::Solid) c = kSolidColor;
@@ -164,6 +187,20 @@ Frame build_frame(const FrameSettings& settings, const SimState<D>& s, const Pre
         if (pa.kind[i] == Kind::Solid && by_body)
             c = colormap_rgba(settings.colormap, span > 0 ? (pa.body[i] - range.vmin) / span : 0.0);
         f.discs.push_back({static_cast<float>(pa.x[i][0]), static_cast<float>(pa.x[i][1]), r, c});
+    }
+    if (D == 2 && settings.surface_line) {
+        std::vector<Point2> xy;
+        for (std::size_t i = 0; i < pa.size(); ++i)
+            if (pa.kind[i] == Kind::Fluid)
+                xy.push_back({static_cast<float>(pa.x[i][0]), static_cast<float>(pa.x[i][1])});
+        for (const Segment2& sgm : surface_line(xy, settings.d0)) {
+            Polyline pl;
+            pl.points = {sgm[0], sgm[1]};
+            pl.closed = false;
+            pl.line = kSurfaceLine;
+            pl.width_px = 2.0f;
+            f.outlines.push_back(std::move(pl));
+        }
     }
     if (outlines) {
         for (std::size_t b = 0; b < bodies.size(); ++b) {

@@ -25,8 +25,13 @@ struct FrameSettings {
     std::string colormap = "viridis";
     std::array<float, 2> view_min{0, 0}, view_max{1, 1};  // world box shown [m] (x, y)
     float particle_radius = 0.0f;  // disc radius [m]: 0.5 * 1.05 d0, so neighbours overlap
+    float d0 = 0.0f;               // particle spacing [m] (the free-surface line's smoothing)
     ColorBy color_by = ColorBy::Pressure;
     bool auto_range = true;  // the colour bar's label says how an automatic range was chosen
+    // walls drawn from the scene's geometry (2D): the dummy layers' extent as grey rectangles,
+    // [x0, y0, x1, y1] [m]; empty: wall particles are drawn as discs
+    std::vector<std::array<float, 4>> wall_rects;
+    bool surface_line = false;  // the free surface as a line (render.free_surface_line)
 };
 
 /// Colour bar label, e.g. "p [Pa]", "|u| [m/s]"; an automatic range is stated on it
@@ -96,5 +101,6 @@ inline constexpr Rgba kSolidColor{90, 90, 90, 255};
 inline constexpr Rgba kBodyLine{30, 30, 30, 255};
 inline constexpr Rgba kBodyFill{215, 200, 170, 255};
 inline constexpr Rgba kFluidNeutral{120, 170, 220, 255};  // fluid when colouring by body
+inline constexpr Rgba kSurfaceLine{20, 40, 110, 255};     // the free-surface line
 
 }  // namespace isph::render

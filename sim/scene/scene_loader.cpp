@@ -355,6 +355,8 @@ RenderSpec read_render(JsonReader& r, int dim) {
     }
     rs.fps = r.integer_or("fps", rs.fps, NumberRange::closed(1, 240));
     rs.video_crf = r.integer_or("video_crf", rs.video_crf, NumberRange::closed(0, 51));
+    rs.walls = r.string_or("walls", rs.walls, {"geometry", "particles"});
+    rs.free_surface_line = r.boolean_or("free_surface_line", rs.free_surface_line);
     if (std::optional<JsonReader> view = r.optional_object("view")) {
         rs.view = read_box(*view, dim);
         view->finish();

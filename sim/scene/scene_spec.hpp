@@ -97,6 +97,8 @@ struct RenderSpec {
     double vmin = 0.0, vmax = 1.0;
     int fps = 25;
     int video_crf = 20;            // H.264 constant rate factor: 0 lossless .. 51 worst
+    std::string walls = "geometry";  // "geometry": grey rectangles (2D) | "particles": discs
+    bool free_surface_line = false;  // draw the free surface as a line
     bool has_view = false;         // "view": {"min","max"}; else fitted to the domain
     BoxSpec view;
 };

@@ -215,6 +215,36 @@ TEST(ColorBy, BodyFillsEachOutlineWithTheColourOfItsId) {
     EXPECT_EQ(f.colorbar.label, "body");
 }
 
+TEST(BuildFrame, WallsOfTheSceneAreDrawnFromTheirGeometry) {
+    SceneSpec sc = scene();
+    sc.physics.h_over_d0 = 1.3;  // 4 dummy layers of d0 = 0.1
+    sc.walls.push_back(WallSpec{"tank", {{0, 0, 0}, {1.0, 0.8, 0}}});
+    const FrameSettings fs = frame_settings(sc);
+    ASSERT_EQ(fs.wall_rects.size(), 3u);  // bed, left, right
+    EXPECT_NEAR(fs.wall_rects[0][1], -0.4f, 1e-6f);
+    EXPECT_NEAR(fs.wall_rects[1][0], -0.4f, 1e-6f);
+    EXPECT_NEAR(fs.wall_rects[2][2], 1.4f, 1e-6f);
+    const Frame f = build_frame<2>(fs, state(), PressureRange{0.0, 1000.0});
+    EXPECT_EQ(f.rects.size(), 3u);
+    EXPECT_EQ(f.discs.size(), 3u) << "the wall particle is not drawn as a disc";
+    sc.render.walls = "particles";
+    const Frame g = build_frame<2>(frame_settings(sc), state(), PressureRange{0.0, 1000.0});
+    EXPECT_TRUE(g.rects.empty());
+    EXPECT_EQ(g.discs.size(), 4u);
+}
+
+TEST(BuildFrame, FreeSurfaceLineIsAnOption) {
+    SceneSpec sc = scene();
+    EXPECT_TRUE(build_frame<2>(frame_settings(sc), state(), PressureRange{}).outlines.empty());
+    sc.render.free_surface_line = true;
+    const Frame f = build_frame<2>(frame_settings(sc), state(), PressureRange{});
+    ASSERT_FALSE(f.outlines.empty());
+    for (const Polyline& p : f.outlines) {
+        EXPECT_FALSE(p.closed);
+        EXPECT_EQ(p.line, kSurfaceLine);
+    }
+}
+
 TEST(TimeLabel, ThreeDecimals) {
     EXPECT_EQ(time_label(0.25), "t = 0.250 s");
     EXPECT_EQ(time_label(0.0), "t = 0.000 s");
