@@ -68,8 +68,9 @@ struct Params {
     // Deeper in the water a negative pressure is left alone: it is part of the incompressible
     // solution (clamping it everywhere lets the dam break's particles pair up). Off by default,
     // in both presets: near the surface of the dam break it also lets particles pair up (closest
-    // pair 0.16 d0 at t = 0.3 s against 0.21 d0 without), so a scene turns it on where water
-    // leaves a body (scenes/scott_russell.json)
+    // pair 0.16 d0 at t = 0.3 s against 0.21 d0 without), and in the Scott Russell drop, which
+    // it keeps running to t = 0.67 s, the water tears off the bed into a cavity under the wave
+    // (not physical). An experiment, kept with its measurements
     bool clamp_negative_pressure = false;
     FreeSurfaceParams free_surface;
     ShiftingParams shifting;
