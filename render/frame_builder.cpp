@@ -78,12 +78,6 @@ PressureRange auto_pressure_range(const Particles<D>& pa) {
     return r;
 }
 
-template <int D>
-PressureRange run_pressure_range(const RenderSpec& spec, const Particles<D>& pa) {
-    if (!spec.auto_range) return {spec.vmin, spec.vmax};
-    return auto_pressure_range(pa);
-}
-
 namespace {
 // nearest rank: the smallest value with at least a fraction q of the samples at or below it
 double percentile(std::vector<double>& v, double q) {
@@ -221,8 +215,6 @@ Frame build_frame(const FrameSettings& settings, const SimState<D>& s, const Pre
 
 template PressureRange auto_pressure_range<2>(const Particles<2>&);
 template PressureRange auto_pressure_range<3>(const Particles<3>&);
-template PressureRange run_pressure_range<2>(const RenderSpec&, const Particles<2>&);
-template PressureRange run_pressure_range<3>(const RenderSpec&, const Particles<3>&);
 template Frame build_frame<2>(const FrameSettings&, const SimState<2>&, const PressureRange&,
                               const BodyOutlines&, std::span<const Real>);
 template Frame build_frame<3>(const FrameSettings&, const SimState<3>&, const PressureRange&,

@@ -53,12 +53,6 @@ struct PressureRange {
 template <int D>
 PressureRange auto_pressure_range(const Particles<D>& pa);
 
-/// The range of a run: render.range if the scene fixes one, else auto_pressure_range() of the
-/// state given. The driver calls it once, on the first frame, and keeps the result for the
-/// whole run, so one colour means one pressure in every frame of a video.
-template <int D>
-PressureRange run_pressure_range(const RenderSpec& spec, const Particles<D>& pa);
-
 /// The value fluid particle i is coloured by: p, |u|, or density[i] (the summation density the
 /// caller passes; Density needs it).
 template <int D>
@@ -71,7 +65,9 @@ template <int D>
 PressureRange auto_color_range(ColorBy by, const Particles<D>& pa, std::span<const Real> density,
                                int n_bodies);
 
-/// render.range if fixed, else auto_color_range() of the state given (fixed once per run).
+/// The range of a run: render.range if the scene fixes one, else auto_color_range() of the
+/// state given. The driver keeps the first non-fallback result for the whole run, so one colour
+/// means one value in every frame of a video.
 template <int D>
 PressureRange run_color_range(const RenderSpec& spec, const Particles<D>& pa,
                               std::span<const Real> density, int n_bodies);

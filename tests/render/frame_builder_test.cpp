@@ -127,11 +127,11 @@ TEST(PressureRange, FixedRangeOfTheSceneWins) {
     spec.auto_range = false;
     spec.vmin = -100;
     spec.vmax = 4000;
-    const PressureRange r = run_pressure_range<2>(spec, state().particles);
+    const PressureRange r = run_color_range<2>(spec, state().particles, {}, 0);
     EXPECT_DOUBLE_EQ(r.vmin, -100);
     EXPECT_DOUBLE_EQ(r.vmax, 4000);
     spec.auto_range = true;
-    EXPECT_DOUBLE_EQ(run_pressure_range<2>(spec, state().particles).vmax,
+    EXPECT_DOUBLE_EQ(run_color_range<2>(spec, state().particles, {}, 0).vmax,
                      auto_pressure_range<2>(state().particles).vmax);
 }
 
