@@ -101,23 +101,32 @@ int read_dimension(JsonReader& top) {
     return v.json().get<int>();
 }
 
-FluidRegionSpec read_fluid(JsonReader& r, const SceneSpec& s) {
+// r's "box": inside the domain and at least `spacings` d0 wide in every direction
+BoxSpec read_sized_box(JsonReader& r, const SceneSpec& s, double spacings, const std::string& what) {
     const int dim = s.dimension;
-    FluidRegionSpec f;
     JsonReader box = r.object("box");
-    f.box = read_box(box, dim);
+    const BoxSpec b = read_box(box, dim);
     box.finish();
-    check_inside(box, "min", f.box.min, s.domain, dim, "a corner");
-    check_inside(box, "max", f.box.max, s.domain, dim, "a corner");
+    check_inside(box, "min", b.min, s.domain, dim, "a corner");
+    check_inside(box, "max", b.max, s.domain, dim, "a corner");
     for (int k = 0; k < dim; ++k) {
         // relative slack so that e.g. 0.3 - 0.2 still counts as one spacing of 0.1
-        const double width = f.box.max[k] - f.box.min[k];
-        if (width < s.d0 * (1.0 - 1e-9)) {
-            fail_at(box, std::string("expected a box at least d0 = ") + format_number(s.d0) +
+        const double width = b.max[k] - b.min[k];
+        if (width < spacings * s.d0 * (1.0 - 1e-9)) {
+            fail_at(box, "expected " + what + " at least " +
+                             (spacings == 1.0 ? std::string("d0") : format_number(spacings) + " d0") +
+                             " = " + format_number(spacings * s.d0) +
                              " wide in every direction, got a width of " + format_number(width) +
                              " in " + kAxis[k]);
         }
     }
+    return b;
+}
+
+FluidRegionSpec read_fluid(JsonReader& r, const SceneSpec& s) {
+    const int dim = s.dimension;
+    FluidRegionSpec f;
+    f.box = read_sized_box(r, s, 1.0, "a box");
     f.velocity = r.vector_or("velocity", f.velocity, dim);
     r.finish();
     return f;
@@ -151,19 +160,7 @@ BodySpec read_body(JsonReader& r, const SceneSpec& s, const std::vector<BodySpec
     for (const BodySpec& o : before)
         if (o.name == b.name)
             r.fail("name", "expected a unique body name, got \"" + b.name + "\" twice");
-    JsonReader box = r.object("box");
-    b.box = read_box(box, dim);
-    box.finish();
-    check_inside(box, "min", b.box.min, s.domain, dim, "a corner");
-    check_inside(box, "max", b.box.max, s.domain, dim, "a corner");
-    for (int k = 0; k < dim; ++k) {
-        const double width = b.box.max[k] - b.box.min[k];
-        if (width < 2.0 * s.d0 * (1.0 - 1e-9)) {
-            fail_at(box, std::string("expected a body at least 2 d0 = ") +
-                             format_number(2.0 * s.d0) + " wide in every direction, got " +
-                             format_number(width) + " in " + kAxis[k]);
-        }
-    }
+    b.box = read_sized_box(r, s, 2.0, "a body");
     b.density_ratio = r.number("density_ratio", NumberRange::open(0.0, 1000.0));
     b.motion = r.string_or("motion", b.motion, kBodyMotions);
     b.friction = r.number_or("friction", b.friction, NumberRange::closed(0.0, 10.0));
