@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <omp.h>
+
 #include "parallel.hpp"
 
 namespace isph {
@@ -16,14 +18,18 @@ void build_neighbours(std::span<const Vec<D>> x, const QuinticKernel<D>& kernel,
     nbrs.offset.assign(static_cast<std::size_t>(n) + 1, 0);
     if (n == 0) { nbrs.j.clear(); nbrs.pair.clear(); return; }
 
-    // grid over the particles' bounding box, one cell per support radius
+    // grid over the particles' bounding box, cells of half the support radius: the 5^D cells
+    // around a particle hold (2.5 rc)^D of candidates instead of the (3 rc)^D of support-sized
+    // cells
+    constexpr int kReach = 2;  // cells each side
+    const Real cell = rc / kReach;
     Vec<D> lo = x[0], hi = x[0];
     for (Index i = 1; i < n; ++i) { lo = lo.cwiseMin(x[i]); hi = hi.cwiseMax(x[i]); }
-    grid.cell = rc;
+    grid.cell = cell;
     grid.origin = lo;
     long long ncells = 1;
     for (int d = 0; d < D; ++d) {
-        grid.dims[d] = static_cast<Index>(std::floor((hi[d] - lo[d]) / rc)) + 1;
+        grid.dims[d] = static_cast<Index>(std::floor((hi[d] - lo[d]) / cell)) + 1;
         ncells *= grid.dims[d];
     }
     if (ncells > (1LL << 31) - 2)
@@ -32,7 +38,7 @@ void build_neighbours(std::span<const Vec<D>> x, const QuinticKernel<D>& kernel,
     auto cell_coord = [&](const Vec<D>& p) {
         Eigen::Matrix<Index, D, 1> c;
         for (int d = 0; d < D; ++d)
-            c[d] = std::clamp<Index>(static_cast<Index>((p[d] - grid.origin[d]) / rc), 0,
+            c[d] = std::clamp<Index>(static_cast<Index>((p[d] - grid.origin[d]) / cell), 0,
                                      grid.dims[d] - 1);
         return c;
     };
@@ -54,65 +60,75 @@ void build_neighbours(std::span<const Vec<D>> x, const QuinticKernel<D>& kernel,
         for (Index i = 0; i < n; ++i) grid.sorted[fill[grid.cell_of[i]]++] = i;
     }
 
-    // visit the 3^D cells around i; returns candidates within rc via f(j, r_ij, r)
-    auto visit = [&](Index i, auto&& f) {
+    // the j within rc of particle i, ascending, into js
+    auto gather = [&](Index i, std::vector<Index>& js) {
+        js.clear();
         const Eigen::Matrix<Index, D, 1> ci = cell_coord(x[i]);
-        Eigen::Matrix<Index, D, 1> c;
-        const int nstencil = D == 2 ? 9 : 27;
-        for (int s = 0; s < nstencil; ++s) {
-            int t = s;
-            bool inside = true;
-            for (int d = 0; d < D; ++d) {
-                c[d] = ci[d] + (t % 3) - 1;
-                t /= 3;
-                if (c[d] < 0 || c[d] >= grid.dims[d]) inside = false;
-            }
-            if (!inside) continue;
-            const Index l = linear(c);
-            for (Index k = grid.cell_start[l]; k < grid.cell_start[l + 1]; ++k) {
-                const Index j = grid.sorted[k];
-                if (j == i) continue;
-                const Vec<D> rij = x[i] - x[j];
-                const Real r2 = rij.squaredNorm();
-                if (r2 < rc * rc) f(j, rij, std::sqrt(r2));
-            }
+        Eigen::Matrix<Index, D, 1> lo_c, hi_c;
+        for (int d = 0; d < D; ++d) {
+            lo_c[d] = std::max<Index>(0, ci[d] - kReach);
+            hi_c[d] = std::min<Index>(grid.dims[d] - 1, ci[d] + kReach);
         }
+        const Real rc2 = rc * rc;
+        auto scan_row = [&](Eigen::Matrix<Index, D, 1> c) {
+            // cells lo_c[0]..hi_c[0] along x are contiguous in the linear numbering
+            c[0] = lo_c[0];
+            const Index l0 = linear(c);
+            const Index k_end = grid.cell_start[l0 + (hi_c[0] - lo_c[0]) + 1];
+            for (Index k = grid.cell_start[l0]; k < k_end; ++k) {
+                const Index j = grid.sorted[k];
+                if (j != i && (x[i] - x[j]).squaredNorm() < rc2) js.push_back(j);
+            }
+        };
+        Eigen::Matrix<Index, D, 1> c = lo_c;
+        if constexpr (D == 2) {
+            for (c[1] = lo_c[1]; c[1] <= hi_c[1]; ++c[1]) scan_row(c);
+        } else {
+            for (c[2] = lo_c[2]; c[2] <= hi_c[2]; ++c[2])
+                for (c[1] = lo_c[1]; c[1] <= hi_c[1]; ++c[1]) scan_row(c);
+        }
+        std::sort(js.begin(), js.end());
     };
 
-    // pass 1: count; pass 2: fill and sort each row by j
+    // one pass: each thread fills its own contiguous block of rows in scratch, then the blocks
+    // are copied in order (the result does not depend on the split)
     std::vector<Index> count(static_cast<std::size_t>(n));
-    for_each_index(n, [&](Index i) {
-        Index c = 0;
-        visit(i, [&](Index, const Vec<D>&, Real) { ++c; });
-        count[i] = c;
-    });
-    for (Index i = 0; i < n; ++i) nbrs.offset[i + 1] = nbrs.offset[i] + count[i];
-    const std::size_t nnz = static_cast<std::size_t>(nbrs.offset[n]);
-    nbrs.j.resize(nnz);
-    nbrs.pair.resize(nnz);
-    for_each_index(n, [&](Index i) {
-        Index k = nbrs.offset[i];
-        visit(i, [&](Index j, const Vec<D>& rij, Real r) {
-            nbrs.j[k] = j;
-            const Real dW = kernel.dW(r);
-            nbrs.pair[k] = Pair<D>{rij, r, kernel.W(r), dW, r > 0 ? dW / r : 0.0};
-            ++k;
-        });
-        // insertion order follows cells; sort the row by j (rows are short)
-        const Index b = nbrs.offset[i], e = nbrs.offset[i + 1];
-        std::vector<Index> perm(static_cast<std::size_t>(e - b));
-        for (Index q = 0; q < e - b; ++q) perm[q] = q;
-        std::sort(perm.begin(), perm.end(),
-                  [&](Index a, Index c) { return nbrs.j[b + a] < nbrs.j[b + c]; });
-        std::vector<Index> js(perm.size());
-        std::vector<Pair<D>> ps(perm.size());
-        for (std::size_t q = 0; q < perm.size(); ++q) {
-            js[q] = nbrs.j[b + perm[q]];
-            ps[q] = nbrs.pair[b + perm[q]];
+    const int nt_max = omp_get_max_threads();
+    grid.block_j.resize(static_cast<std::size_t>(nt_max));
+    grid.block_pair.resize(static_cast<std::size_t>(nt_max));
+#pragma omp parallel
+    {
+        const int t = omp_get_thread_num(), nt = omp_get_num_threads();
+        const Index a = static_cast<Index>(static_cast<long long>(n) * t / nt);
+        const Index b = static_cast<Index>(static_cast<long long>(n) * (t + 1) / nt);
+        std::vector<Index>& J = grid.block_j[static_cast<std::size_t>(t)];
+        std::vector<Pair<D>>& P = grid.block_pair[static_cast<std::size_t>(t)];
+        J.clear();
+        P.clear();
+        thread_local std::vector<Index> js;
+        for (Index i = a; i < b; ++i) {
+            gather(i, js);
+            count[i] = static_cast<Index>(js.size());
+            for (const Index j : js) {
+                const Vec<D> rij = x[i] - x[j];
+                const Real r = std::sqrt(rij.squaredNorm());
+                const Real dW = kernel.dW(r);
+                J.push_back(j);
+                P.push_back(Pair<D>{rij, r, kernel.W(r), dW, r > 0 ? dW / r : 0.0});
+            }
         }
-        std::copy(js.begin(), js.end(), nbrs.j.begin() + b);
-        std::copy(ps.begin(), ps.end(), nbrs.pair.begin() + b);
-    });
+#pragma omp barrier
+#pragma omp single
+        {
+            for (Index i = 0; i < n; ++i) nbrs.offset[i + 1] = nbrs.offset[i] + count[i];
+            const std::size_t nnz = static_cast<std::size_t>(nbrs.offset[n]);
+            nbrs.j.resize(nnz);
+            nbrs.pair.resize(nnz);
+        }
+        const std::size_t at = static_cast<std::size_t>(nbrs.offset[a]);
+        std::copy(J.begin(), J.end(), nbrs.j.begin() + static_cast<std::ptrdiff_t>(at));
+        std::copy(P.begin(), P.end(), nbrs.pair.begin() + static_cast<std::ptrdiff_t>(at));
+    }
 }
 
 template void build_neighbours<2>(std::span<const Vec<2>>, const QuinticKernel<2>&, CellGrid<2>&,
