@@ -32,6 +32,10 @@ pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavcodec libavformat libavuti
 find_package(PNG REQUIRED)
 find_package(Freetype REQUIRED)
 find_package(CLI11 CONFIG QUIET)
+# hypre (BoomerAMG, the amg-pcg PPE solver) is built on MPI: one rank here
+find_package(MPI REQUIRED COMPONENTS C)
+find_path(HYPRE_INCLUDE_DIR HYPRE.h PATH_SUFFIXES hypre REQUIRED)
+find_library(HYPRE_LIBRARY HYPRE REQUIRED)
 
 set(ISPH_FONT_PATH "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf" CACHE FILEPATH "TrueType font for labels")
 

@@ -2,3 +2,5 @@
 add_executable(isph-bench isph_bench.cpp)
 target_link_libraries(isph-bench PRIVATE isph_sim)
 set_target_properties(isph-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+add_executable(isph-ppe-bench ppe_bench.cpp)
+target_link_libraries(isph-ppe-bench PRIVATE isph_sim)

@@ -79,6 +79,11 @@ int main(int argc, char** argv) {
                     wall, double(s.particles.size()) * s.step / wall,
                     (times.ppe_solve + times.ppe_assembly) / wall, double(its) / s.step, its_max,
                     min_pair / prm.d0);
+        std::printf(", \"stages_s\": {\"neighbours\": %.3f, \"density\": %.3f, \"predictor\": %.3f, "
+                    "\"ppe_assembly\": %.3f, \"ppe_solve\": %.3f, \"ppe_setup\": %.3f, \"correction\": %.3f, "
+                    "\"bodies\": %.3f, \"shifting\": %.3f}",
+                    times.neighbours, times.density, times.predictor, times.ppe_assembly,
+                    times.ppe_solve, times.ppe_setup, times.correction, times.bodies, times.shifting);
         if (dam) {
             const FrontFit fit = fit_front(front, read_martin_moyce(shared + "/reference/dam_break_martin_moyce.csv"));
             std::printf(", \"front_rms_unshifted\": %.4f, \"front_shift_dT\": %.3f, \"front_rms_shifted\": %.4f",

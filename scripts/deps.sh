@@ -2,7 +2,7 @@
 # Installs the Debian 12 packages isph needs, only when some are missing.
 set -euo pipefail
 pkgs=(build-essential cmake pkg-config git
-      libeigen3-dev libsuitesparse-dev
+      libeigen3-dev libsuitesparse-dev libhypre-dev
       libosmesa6-dev libgl-dev
       libpng-dev libfreetype-dev fonts-dejavu-core
       libavcodec-dev libavformat-dev libavutil-dev libswscale-dev ffmpeg

@@ -223,8 +223,8 @@ StepReport advance(const Params<D>& prm, SimState<D>& s, StepWorkspace<D>& ws, R
     const Index rows = ws.ppe.A.rows;
     ws.p_rows.resize(static_cast<std::size_t>(rows));
     for_each_index(rows, [&](Index r) { ws.p_rows[r] = pa.p[ws.ppe.particle_of_row[r]]; });
-    rep.ppe = solve_ppe(prm.ppe.solver, ws.ppe.A, ws.ppe.b, ws.p_rows, prm.ppe.tolerance,
-                        prm.ppe.max_iterations);
+    rep.ppe = solve_ppe(prm.ppe, ws.ppe.A, ws.ppe.b, ws.p_rows, ws.solver_cache,
+                        RowIdentity{ws.ppe.particle_of_row, n});
     if (!rep.ppe.converged) {
         std::ostringstream o;
         o << "pressure Poisson solve (" << prm.ppe.solver << ", " << rows
@@ -244,6 +244,7 @@ StepReport advance(const Params<D>& prm, SimState<D>& s, StepWorkspace<D>& ws, R
         else if (pa.kind[i] != Kind::Wall || !mirror) pa.p[i] = 0;  // P = 0 rows
     });
     rep.times.ppe_solve = since(t0);
+    rep.times.ppe_setup = rep.ppe.setup_seconds;
 
     // 7. correction: u^{n+1} = u* - dt / rho grad P; the gradient is kept for the lagged terms
     {

@@ -7,6 +7,7 @@
 
 #include "body_model.hpp"
 #include "kernel_quintic.hpp"
+#include "ppe_solver.hpp"
 #include "types.hpp"
 
 namespace isph {
@@ -37,11 +38,6 @@ struct ShiftingParams {
     Real max_fraction = 0.2;  // |dr| <= max_fraction d0
 };
 
-struct PpeParams {
-    std::string solver = "jacobi-pcg";
-    Real tolerance = 1e-9;      // relative residual |b - A x| / |b|
-    int max_iterations = 10000;
-};
 
 template <int D>
 struct Params {

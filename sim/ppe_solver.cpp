@@ -2,6 +2,8 @@
 
 #include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseCore>
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <vector>
 
@@ -120,10 +122,95 @@ SolveReport solve_ic_pcg(const CsrMatrix& A, std::span<const Real> b, std::span<
                });
 }
 
+SolveReport solve_amg_pcg(const CsrMatrix& A, std::span<const Real> b, std::span<Real> p,
+                          Real tolerance, int max_iterations, PpeSolverCache& cache, int reuse,
+                          const AmgOptions& options, RowIdentity ids) {
+    SolveReport rep;
+    Real bnorm = 0;
+    if (trivial(A, b, p, bnorm, rep)) return rep;
+    const Index n = A.rows;
+    {
+        // a warm start that already meets the tolerance needs no hierarchy (still water)
+        std::vector<Real> q(static_cast<std::size_t>(n));
+        A.multiply(p, q);
+        const Real r0 = std::sqrt(fixed_order_sum(n, [&](Index i) { return (b[i] - q[i]) * (b[i] - q[i]); }));
+        if (r0 <= tolerance * bnorm) {
+            rep.relative_residual = r0 / bnorm;
+            rep.converged = true;
+            return rep;
+        }
+    }
+    const bool by_particle = !ids.particle_of_row.empty();
+    if (!cache.amg) cache.amg = std::make_shared<AmgPreconditioner>(options);
+    const bool stale = cache.amg_age >= reuse ||
+                       (!by_particle && cache.amg->rows() != n) ||
+                       (by_particle && static_cast<Index>(cache.amg_row_of_particle.size()) != ids.particles);
+    if (stale) {
+        const auto t0 = std::chrono::steady_clock::now();
+        cache.amg->setup(A);
+        rep.setup_seconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        cache.amg_age = 0;
+        ++cache.setups;
+        rep.preconditioner_setup = true;
+        if (by_particle) {
+            cache.amg_row_of_particle.assign(static_cast<std::size_t>(ids.particles), -1);
+            for (Index r = 0; r < n; ++r) cache.amg_row_of_particle[ids.particle_of_row[r]] = r;
+        }
+    }
+    ++cache.amg_age;
+    AmgPreconditioner& amg = *cache.amg;
+    SolveReport out;
+    if (rep.preconditioner_setup || !by_particle) {
+        out = pcg(A, b, p, tolerance, max_iterations, bnorm,
+                  [&](const std::vector<Real>& r, std::vector<Real>& z) { amg.apply(r, z); });
+    } else {
+        // this step's rows in the hierarchy's numbering (-1: a new unknown, preconditioned by
+        // its diagonal)
+        const Index m = amg.rows();
+        std::vector<Index> old_row(static_cast<std::size_t>(n));
+        std::vector<Real> inv_diag(static_cast<std::size_t>(n));
+        for_each_index(n, [&](Index r) {
+            old_row[r] = cache.amg_row_of_particle[ids.particle_of_row[r]];
+            Real diag = 0;
+            for (Index k = A.row_ptr[r]; k < A.row_ptr[r + 1]; ++k)
+                if (A.col[k] == r) diag = A.val[k];
+            inv_diag[r] = diag > 0 ? 1.0 / diag : 1.0;
+        });
+        std::vector<Real> r_old(static_cast<std::size_t>(m)), z_old(static_cast<std::size_t>(m));
+        out = pcg(A, b, p, tolerance, max_iterations, bnorm,
+                  [&](const std::vector<Real>& r, std::vector<Real>& z) {
+                      std::fill(r_old.begin(), r_old.end(), 0.0);
+                      for_each_index(n, [&](Index i) {
+                          if (old_row[i] >= 0) r_old[old_row[i]] = r[i];
+                      });
+                      amg.apply(r_old, z_old);
+                      for_each_index(n, [&](Index i) {
+                          z[i] = old_row[i] >= 0 ? z_old[old_row[i]] : inv_diag[i] * r[i];
+                      });
+                  });
+    }
+    out.preconditioner_setup = rep.preconditioner_setup;
+    out.setup_seconds = rep.setup_seconds;
+    return out;
+}
+
+SolveReport solve_ppe(const PpeParams& c, const CsrMatrix& A, std::span<const Real> b,
+                      std::span<Real> p, PpeSolverCache& cache, RowIdentity rows) {
+    if (c.solver == "ic-pcg") return solve_ic_pcg(A, b, p, c.tolerance, c.max_iterations);
+    if (c.solver == "amg-pcg")
+        return solve_amg_pcg(A, b, p, c.tolerance, c.max_iterations, cache, c.amg_reuse, c.amg, rows);
+    return solve_jacobi_pcg(A, b, p, c.tolerance, c.max_iterations);
+}
+
 SolveReport solve_ppe(const std::string& solver, const CsrMatrix& A, std::span<const Real> b,
                       std::span<Real> p, Real tolerance, int max_iterations) {
-    if (solver == "ic-pcg") return solve_ic_pcg(A, b, p, tolerance, max_iterations);
-    return solve_jacobi_pcg(A, b, p, tolerance, max_iterations);
+    PpeSolverCache cache;
+    PpeParams c;
+    c.solver = solver;
+    c.tolerance = tolerance;
+    c.max_iterations = max_iterations;
+    return solve_ppe(c, A, b, p, cache);
 }
 
 }  // namespace isph

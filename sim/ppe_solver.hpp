@@ -2,9 +2,12 @@
 // Solvers of the pressure Poisson equation A p = b (A symmetric positive definite).
 // "tolerance" is the relative residual |b - A p| / |b| (Eigen's convention), checked on the true
 // recomputed residual at the end. The reference is the paper's diagonal-scaling (Jacobi) PCG.
+#include <memory>
 #include <span>
 #include <string>
+#include <vector>
 
+#include "amg_preconditioner.hpp"
 #include "sparse_matrix.hpp"
 
 namespace isph {
@@ -13,6 +16,27 @@ struct SolveReport {
     int iterations = 0;
     Real relative_residual = 0;  // |b - A p| / |b|, recomputed at the end
     bool converged = false;
+    bool preconditioner_setup = false;  // amg-pcg: the hierarchy was (re)built for this solve
+    double setup_seconds = 0;           // wall time of the preconditioner's setup [s]
+};
+
+/// What a solver keeps from one call to the next: the AMG hierarchy, its age, and which
+/// particle each of its rows was (the unknowns change from step to step as particles reach or
+/// leave the free surface).
+struct PpeSolverCache {
+    std::shared_ptr<AmgPreconditioner> amg;
+    int amg_age = 0;                       // solves since the hierarchy was set up
+    std::vector<Index> amg_row_of_particle;  // row of the hierarchy's matrix, or -1
+    int setups = 0;                        // hierarchies built so far
+};
+
+/// The solver of a run, as named in the scene's solver block.
+struct PpeParams {
+    std::string solver = "amg-pcg";  // jacobi-pcg | ic-pcg | amg-pcg (the default, by measurement)
+    Real tolerance = 1e-9;
+    int max_iterations = 10000;
+    int amg_reuse = 1;                // amg-pcg: keep a hierarchy for this many solves
+    AmgOptions amg;                   // amg-pcg: BoomerAMG's settings
 };
 
 /// Jacobi-preconditioned conjugate gradient, warm-started from `p` (in: guess, out: solution).
@@ -27,7 +51,28 @@ SolveReport solve_jacobi_pcg(const CsrMatrix& A, std::span<const Real> b, std::s
 SolveReport solve_ic_pcg(const CsrMatrix& A, std::span<const Real> b, std::span<Real> p,
                          Real tolerance, int max_iterations);
 
-/// The solver named by solver.type: "jacobi-pcg" (the paper's, the reference) or "ic-pcg".
+/// Which particle each row is (rows of A in order), so that a preconditioner built for an earlier
+/// step's unknowns can serve this step's. Empty: rows are taken as the same unknowns when the
+/// count is the same.
+struct RowIdentity {
+    std::span<const Index> particle_of_row;
+    Index particles = 0;
+};
+
+/// CG preconditioned by one BoomerAMG V-cycle (hypre). The hierarchy in `cache` is rebuilt after
+/// it has served `reuse` solves (reuse = 1: set up on every call). In between, rows are matched
+/// to the hierarchy's by particle: z = Q^T M^-1 Q r on the particles both share, Jacobi on the
+/// new unknowns. That is still an SPD preconditioner, so an old hierarchy can only cost
+/// iterations, never the tolerance.
+SolveReport solve_amg_pcg(const CsrMatrix& A, std::span<const Real> b, std::span<Real> p,
+                          Real tolerance, int max_iterations, PpeSolverCache& cache, int reuse,
+                          const AmgOptions& options, RowIdentity rows = {});
+
+/// The solver named by solver.type: "jacobi-pcg" (the paper's, the reference), "ic-pcg" or
+/// "amg-pcg".
+SolveReport solve_ppe(const PpeParams& choice, const CsrMatrix& A, std::span<const Real> b,
+                      std::span<Real> p, PpeSolverCache& cache, RowIdentity rows = {});
+/// The same with no state kept between calls (tests, one-off solves).
 SolveReport solve_ppe(const std::string& solver, const CsrMatrix& A, std::span<const Real> b,
                       std::span<Real> p, Real tolerance, int max_iterations);
 

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "neighbour_grid.hpp"
+#include "ppe_solver.hpp"
 #include "pressure_poisson.hpp"
 
 namespace isph {
@@ -22,6 +23,7 @@ struct StepWorkspace {
     std::vector<Real> div_u;              // div u*, eq. (2.13) [1/s] (n)
     PpeSystem ppe;                        // eq. (2.3) assembled
     std::vector<Real> p_rows;             // PPE solution in row order (rows)
+    PpeSolverCache solver_cache;          // kept between steps: the AMG hierarchy
     std::vector<std::uint8_t> dry;        // 1: body particle above its waterline (n)
     std::vector<Vec<D>> g_body;           // gravity of each body particle in the predictor (n)
     std::vector<Vec<D>> shift;            // particle shifting displacement [m] (n)

@@ -59,7 +59,11 @@ Params<D> make_params(const SceneSpec& spec) {
     p.shifting = m.shifting;
     p.hydrostatic_bodies = m.hydrostatic_bodies;
     p.clamp_negative_pressure = m.clamp_negative_pressure;
-    p.ppe = PpeParams{spec.solver.type, spec.solver.tolerance, spec.solver.max_iterations};
+    p.ppe.solver = spec.solver.type;
+    p.ppe.tolerance = spec.solver.tolerance;
+    p.ppe.max_iterations = spec.solver.max_iterations;
+    p.ppe.amg_reuse = spec.solver.amg_reuse;
+    p.ppe.amg.strong_threshold = D == 2 ? 0.25 : 0.5;  // hypre's advice for 2D / 3D Laplacians
     p.cfl = spec.time.cfl;
     p.dt_max = spec.time.dt_max;
     p.t_end = spec.time.end;

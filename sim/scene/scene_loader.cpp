@@ -26,7 +26,7 @@ const std::vector<std::string> kPresets = {"stabilised", "paper"};
 const std::vector<std::string> kWallPressureRules = {"mirror_neumann", "ppe_unknowns"};
 const std::vector<std::string> kPressureGradients = {"corrected_difference", "symmetric"};
 const std::vector<std::string> kFreeSurfaceCriteria = {"div_r", "density"};
-const std::vector<std::string> kSolverTypes = {"jacobi-pcg", "ic-pcg"};
+const std::vector<std::string> kSolverTypes = {"jacobi-pcg", "ic-pcg", "amg-pcg"};
 const std::vector<std::string> kProbeTypes = {"pressure", "surface_height", "front"};
 const std::vector<std::string> kColormaps = {"viridis", "cividis", "jet"};
 const std::vector<std::string> kColorBy = {"pressure", "velocity", "density", "body"};
@@ -285,6 +285,7 @@ SolverSpec read_solver(JsonReader& r) {
     sv.type = r.string_or("type", sv.type, kSolverTypes);
     sv.tolerance = r.number_or("tolerance", sv.tolerance, NumberRange::open_closed(0, 1e-2));
     sv.max_iterations = r.integer_or("max_iterations", sv.max_iterations, NumberRange::at_least(1));
+    sv.amg_reuse = r.integer_or("amg_reuse", sv.amg_reuse, NumberRange::at_least(1));
     r.finish();
     return sv;
 }

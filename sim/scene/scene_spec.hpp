@@ -76,9 +76,10 @@ struct TimeSpec {
 };
 
 struct SolverSpec {
-    std::string type = "jacobi-pcg";
+    std::string type = "amg-pcg";
     double tolerance = 1.0e-9;     // relative residual |Ax-b|/|b|
     int max_iterations = 10000;
+    int amg_reuse = 1;             // amg-pcg: solves one AMG hierarchy serves (1: every step)
 };
 
 struct ProbeSpec {

@@ -129,3 +129,150 @@ TEST(PpeSolverIc, SameSolutionInFewerIterationsAndBitIdentical) {
 
 }  // namespace
 }  // namespace isph
+
+namespace isph {
+namespace {
+
+// 9-point Laplacian (Dirichlet outside) over the cells of an n x n grid where keep(i, j), rows
+// in grid order: a stand-in for the PPE's unknowns, which change as particles reach the surface.
+// particle_of_row gets each row's grid index.
+template <class Keep>
+CsrMatrix poisson_on(int n, Keep keep, std::vector<Index>& particle_of_row, double diag_shift) {
+    std::vector<Index> row(static_cast<std::size_t>(n) * n, -1);
+    particle_of_row.clear();
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j)
+            if (keep(i, j)) {
+                row[i * n + j] = static_cast<Index>(particle_of_row.size());
+                particle_of_row.push_back(i * n + j);
+            }
+    CsrMatrix A;
+    A.rows = static_cast<Index>(particle_of_row.size());
+    A.row_ptr.push_back(0);
+    for (const Index g : particle_of_row) {
+        const int i = g / n, j = g % n;
+        for (int di = -1; di <= 1; ++di)
+            for (int dj = -1; dj <= 1; ++dj) {
+                const int a = i + di, b = j + dj;
+                if (di == 0 && dj == 0) {
+                    A.col.push_back(row[g]);
+                    A.val.push_back(8.0 / 3.0 + diag_shift * ((i * 5 + j) % 3));
+                } else if (a >= 0 && b >= 0 && a < n && b < n && row[a * n + b] >= 0) {
+                    A.col.push_back(row[a * n + b]);
+                    A.val.push_back(-1.0 / 3.0);
+                }
+            }
+        A.row_ptr.push_back(static_cast<Index>(A.col.size()));
+    }
+    return A;
+}
+
+double max_rel_diff(const std::vector<Real>& a, const std::vector<Real>& b) {
+    double err = 0, nrm = 0;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        err = std::max(err, std::abs(a[i] - b[i]));
+        nrm = std::max(nrm, std::abs(b[i]));
+    }
+    return err / nrm;
+}
+
+// AMG-PCG: the same solution as Jacobi-PCG to the tolerance in far fewer iterations (the
+// iteration count of multigrid does not grow with the grid; Jacobi's grows like n), and
+// bit-identical for 1 and 2 threads
+TEST(PpeSolverAmg, SameSolutionInFewIterationsAndBitIdentical) {
+    const CsrMatrix A = poisson(150);
+    const std::vector<Real> b = rhs(A.rows);
+    std::vector<Real> pj(A.rows, 0.0), p1(A.rows, 0.0), p2(A.rows, 0.0);
+    const SolveReport jac = solve_jacobi_pcg(A, b, pj, 1e-10, 10000);
+    const int saved = omp_get_max_threads();
+    omp_set_num_threads(1);
+    const SolveReport amg = solve_ppe("amg-pcg", A, b, p1, 1e-10, 10000);
+    omp_set_num_threads(2);
+    solve_ppe("amg-pcg", A, b, p2, 1e-10, 10000);
+    omp_set_num_threads(saved);
+    ASSERT_TRUE(jac.converged);
+    ASSERT_TRUE(amg.converged);
+    EXPECT_TRUE(amg.preconditioner_setup);
+    EXPECT_LE(amg.relative_residual, 1e-10);
+    EXPECT_LT(8 * amg.iterations, jac.iterations) << amg.iterations << " vs " << jac.iterations;
+    EXPECT_LE(max_rel_diff(p1, pj), 1e-8);
+    EXPECT_EQ(0, std::memcmp(p1.data(), p2.data(), p1.size() * sizeof(Real)));
+}
+
+// a hierarchy kept from an earlier system serves the next one, whose unknowns differ: the
+// correctness part with a large change (a layer of rows gained, a block lost, values changed):
+// the tolerance is met with the same solution as Jacobi-PCG, without a new setup; the cost part
+// with a change like that of ten time steps (a layer of unknowns gained under the surface, a few
+// scattered rows lost to it, entries shifted by 0.2%): at most twice a fresh hierarchy's
+// iterations
+TEST(PpeSolverAmg, KeptHierarchyServesChangedUnknowns) {
+    const int n = 120;
+    std::vector<Index> rows1, rows2;
+    const CsrMatrix A1 = poisson_on(n, [&](int i, int) { return i < n - 10; }, rows1, 0.0);
+    const CsrMatrix A2 =
+        poisson_on(n, [&](int i, int j) { return i < n - 5 && !(i > 100 && j < 20); }, rows2, 0.02);
+    std::vector<Index> rows3;
+    const CsrMatrix A3 = poisson_on(
+        n, [&](int i, int j) { return i < n - 9 && !(i > n - 14 && (i * 7 + j * 13) % 23 == 0); },
+        rows3, 0.005);
+    ASSERT_NE(A1.rows, A2.rows);
+    PpeParams prm;
+    prm.solver = "amg-pcg";
+    prm.tolerance = 1e-9;
+    prm.amg_reuse = 10;
+    PpeSolverCache cache;
+    const Index particles = n * n;
+    std::vector<Real> b1 = rhs(A1.rows), p1(A1.rows, 0.0);
+    const SolveReport first = solve_ppe(prm, A1, b1, p1, cache, RowIdentity{rows1, particles});
+    ASSERT_TRUE(first.converged);
+    EXPECT_TRUE(first.preconditioner_setup);
+
+    const std::vector<Real> b2 = rhs(A2.rows);
+    std::vector<Real> kept(A2.rows, 0.0), fresh(A2.rows, 0.0), ref(A2.rows, 0.0);
+    const SolveReport rk = solve_ppe(prm, A2, b2, kept, cache, RowIdentity{rows2, particles});
+    PpeSolverCache new_cache;
+    const SolveReport rf = solve_ppe(prm, A2, b2, fresh, new_cache, RowIdentity{rows2, particles});
+    solve_jacobi_pcg(A2, b2, ref, 1e-11, 20000);
+    ASSERT_TRUE(rk.converged);
+    EXPECT_FALSE(rk.preconditioner_setup);
+    EXPECT_EQ(1, cache.setups);
+    EXPECT_LE(rk.relative_residual, 1e-9);
+    EXPECT_LE(max_rel_diff(kept, ref), 1e-7);
+
+    const std::vector<Real> b3 = rhs(A3.rows);
+    std::vector<Real> kept3(A3.rows, 0.0), fresh3(A3.rows, 0.0);
+    PpeSolverCache cache3, new_cache3;
+    std::vector<Real> p1_again(A1.rows, 0.0);
+    solve_ppe(prm, A1, b1, p1_again, cache3, RowIdentity{rows1, particles});
+    const SolveReport rk3 = solve_ppe(prm, A3, b3, kept3, cache3, RowIdentity{rows3, particles});
+    const SolveReport rf3 = solve_ppe(prm, A3, b3, fresh3, new_cache3, RowIdentity{rows3, particles});
+    ASSERT_TRUE(rk3.converged);
+    EXPECT_FALSE(rk3.preconditioner_setup);
+    EXPECT_LE(rk3.iterations, 2 * rf3.iterations) << rk3.iterations << " vs fresh " << rf3.iterations;
+}
+
+// the sparser copy AMG is built on: symmetric, row sums kept, strong entries kept, weak dropped
+TEST(PpeSolverAmg, SparsifiedCopyKeepsRowSumsAndSymmetry) {
+    CsrMatrix A;  // 3 unknowns: a strong pair (0,1) and weak links to 2
+    A.rows = 3;
+    A.row_ptr = {0, 3, 6, 9};
+    A.col = {0, 1, 2, 0, 1, 2, 0, 1, 2};
+    A.val = {3.0, -2.0, -0.1, -2.0, 2.5, -0.05, -0.1, -0.05, 1.0};
+    const CsrMatrix S = sparsify_lumped(A, 0.3);
+    // |a_02| = 0.1 < 0.3 sqrt(2 * 0.1) = 0.134: dropped; |a_12| = 0.05 < 0.3 sqrt(2 * 0.05): dropped
+    ASSERT_EQ(S.rows, 3);
+    EXPECT_EQ(S.nnz(), 5);
+    for (Index i = 0; i < 3; ++i) {
+        double sa = 0, ss = 0;
+        for (Index k = A.row_ptr[i]; k < A.row_ptr[i + 1]; ++k) sa += A.val[k];
+        for (Index k = S.row_ptr[i]; k < S.row_ptr[i + 1]; ++k) ss += S.val[k];
+        EXPECT_NEAR(sa, ss, 1e-15) << "row " << i;
+    }
+    EXPECT_EQ(S.col[1], 1);
+    EXPECT_DOUBLE_EQ(S.val[1], -2.0);  // the strong pair stays, both ways
+    EXPECT_EQ(S.col[2], 0);
+    EXPECT_DOUBLE_EQ(S.val[2], -2.0);
+}
+
+}  // namespace
+}  // namespace isph

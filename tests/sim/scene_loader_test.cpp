@@ -70,7 +70,8 @@ TEST(SceneLoader, MinimalSceneGivesDocumentedDefaults) {
     EXPECT_DOUBLE_EQ(s.time.cfl, 0.2);
     EXPECT_DOUBLE_EQ(s.time.dt_max, 1.0);
 
-    EXPECT_EQ(s.solver.type, "jacobi-pcg");
+    EXPECT_EQ(s.solver.type, "amg-pcg");
+    EXPECT_EQ(s.solver.amg_reuse, 1);
     EXPECT_DOUBLE_EQ(s.solver.tolerance, 1e-9);
     EXPECT_EQ(s.solver.max_iterations, 10000);
 
@@ -328,7 +329,7 @@ std::vector<BadScene> bad_scenes() {
             "/render/colormap",
             {"expected one of \"viridis\", \"cividis\", \"jet\", got \"rainbow\""}),
         bad("UnknownSolverType", patched(R"({"solver": {"type": "cg"}})"), "/solver/type",
-            {"expected one of \"jacobi-pcg\", \"ic-pcg\", got \"cg\""}),
+            {"expected one of \"jacobi-pcg\", \"ic-pcg\", \"amg-pcg\", got \"cg\""}),
         bad("MisspeltWallTypeSuggests",
             patched(R"({"walls": [{"type": "tnak", "min": [0, 0], "max": [1, 0.5]}]})"),
             "/walls/0/type", {"(did you mean \"tank\"?)"}),

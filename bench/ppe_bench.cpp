@@ -1,0 +1,130 @@
+// isph-ppe-bench: one pressure Poisson system of a scene, taken at a given time, solved by every
+// solver (and several BoomerAMG settings) side by side. Cold start (p = 0), median of repeats:
+// the solver comparison of the fast-solver issue, free of the time loop's noise.
+//   isph-ppe-bench SCENE.json --at T [--threads N] [--repeat R] [--set path=value]...
+#include <omp.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "isph_step.hpp"
+#include "ppe_solver.hpp"
+#include "scene/scene_builder.hpp"
+#include "scene/scene_loader.hpp"
+
+using namespace isph;
+
+namespace {
+double median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+    if (argc < 2) {
+        std::cerr << "usage: isph-ppe-bench SCENE.json --at T [--threads N] [--repeat R] [--set path=value]...\n";
+        return 2;
+    }
+    std::string scene = argv[1];
+    std::vector<std::string> sets;
+    int threads = omp_get_max_threads(), repeat = 3;
+    double at = 0.1;
+    for (int k = 2; k < argc; ++k) {
+        const std::string a = argv[k];
+        if (a == "--threads" && k + 1 < argc) threads = std::stoi(argv[++k]);
+        else if (a == "--repeat" && k + 1 < argc) repeat = std::stoi(argv[++k]);
+        else if (a == "--at" && k + 1 < argc) at = std::stod(argv[++k]);
+        else if (a == "--set" && k + 1 < argc) sets.push_back(argv[++k]);
+        else { std::cerr << "isph-ppe-bench: unknown argument " << a << "\n"; return 2; }
+    }
+    omp_set_num_threads(threads);
+    try {
+        const SceneSpec spec = load_scene(scene, sets);
+        if (spec.dimension != 2) { std::cerr << "isph-ppe-bench: 2D scenes only for now\n"; return 2; }
+        Params<2> prm = make_params<2>(spec);
+        SimState<2> s = make_initial_state<2>(spec, prm);
+        StepWorkspace<2> ws;
+        initialise<2>(prm, s, ws);
+        while (s.time < at) advance<2>(prm, s, ws, at);
+        const CsrMatrix A = ws.ppe.A;
+        const std::vector<Real> b = ws.ppe.b;
+        const Index n = A.rows;
+        std::vector<Real> ref(static_cast<std::size_t>(n), 0.0);
+        solve_jacobi_pcg(A, b, ref, 1e-12, 100000);
+        const Real ref_norm = std::sqrt(fixed_order_sum(n, [&](Index i) { return ref[i] * ref[i]; }));
+        std::fprintf(stderr, "system at t = %g s: %d unknowns, %d nonzeros (%.1f a row)\n", s.time, n,
+                     A.nnz(), double(A.nnz()) / n);
+
+        {
+            long pos = 0, off = 0; double minrow = 1e300;
+            for (Index i = 0; i < n; ++i) {
+                double rs = 0;
+                for (Index k = A.row_ptr[i]; k < A.row_ptr[i + 1]; ++k) {
+                    rs += A.val[k];
+                    if (A.col[k] != i) { ++off; pos += A.val[k] > 0; }
+                }
+                minrow = std::min(minrow, rs);
+            }
+            std::fprintf(stderr, "off-diagonals > 0: %ld of %ld; min row sum %g\n", pos, off, minrow);
+        }
+        struct Case { std::string name; std::string solver; AmgOptions amg; double tol; };
+        std::vector<Case> cases;
+        for (double tol : {1e-9, 1e-6}) {
+            cases.push_back({"jacobi-pcg", "jacobi-pcg", {}, tol});
+            cases.push_back({"ic-pcg", "ic-pcg", {}, tol});
+            AmgOptions base;
+            base.drop = 0;
+            base.agg_num_levels = 0;
+            cases.push_back({"amg HMIS th0.25", "amg-pcg", base, tol});
+            AmgOptions o = base; o.strong_threshold = 0.5;
+            cases.push_back({"amg HMIS th0.5", "amg-pcg", o, tol});
+            o = base; o.strong_threshold = 0.7;
+            cases.push_back({"amg HMIS th0.7", "amg-pcg", o, tol});
+            o = base; o.agg_num_levels = 1;
+            cases.push_back({"amg HMIS th0.25 agg1", "amg-pcg", o, tol});
+            o = base; o.strong_threshold = 0.5; o.agg_num_levels = 1;
+            cases.push_back({"amg HMIS th0.5 agg1", "amg-pcg", o, tol});
+            for (double drop : {0.05, 0.1, 0.2, 0.3}) {
+                o = base; o.drop = drop;
+                cases.push_back({"amg HMIS th0.25 drop" + std::to_string(drop).substr(0, 4), "amg-pcg", o, tol});
+                o.agg_num_levels = 1;
+                cases.push_back({"amg HMIS th0.25 agg1 drop" + std::to_string(drop).substr(0, 4), "amg-pcg", o, tol});
+            }
+        }
+        for (const Case& c : cases) {
+            std::vector<double> total, setup;
+            SolveReport rep;
+            std::vector<Real> p;
+            for (int r = 0; r < repeat; ++r) {
+                p.assign(static_cast<std::size_t>(n), 0.0);
+                PpeSolverCache cache;
+                PpeParams pp;
+                pp.solver = c.solver;
+                pp.tolerance = c.tol;
+                pp.max_iterations = 100000;
+                pp.amg = c.amg;
+                if (c.solver == "amg-pcg") cache.amg = std::make_shared<AmgPreconditioner>(c.amg);
+                const auto t0 = std::chrono::steady_clock::now();
+                rep = solve_ppe(pp, A, b, p, cache);
+                total.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+                setup.push_back(rep.setup_seconds);
+            }
+            const Real err = std::sqrt(fixed_order_sum(n, [&](Index i) { return (p[i] - ref[i]) * (p[i] - ref[i]); })) / ref_norm;
+            std::printf("{\"case\": \"%s\", \"tolerance\": %g, \"unknowns\": %d, \"iterations\": %d, "
+                        "\"residual\": %.2e, \"solve_s\": %.4f, \"setup_s\": %.4f, \"p_rel_error\": %.2e}\n",
+                        c.name.c_str(), c.tol, n, rep.iterations, rep.relative_residual, median(total),
+                        median(setup), err);
+            std::fflush(stdout);
+        }
+    } catch (const std::exception& e) {
+        std::cerr << "isph-ppe-bench: " << e.what() << "\n";
+        return 3;
+    }
+    return 0;
+}
