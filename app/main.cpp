@@ -65,7 +65,7 @@ int main(int argc, char** argv) {
     double end_time = 0;
     int threads = 0;
     std::vector<std::string> overrides;
-    bool no_video = false, quiet = false, print_hash = false;
+    bool no_video = false, quiet = false, print_hash = false, profile = false;
     app.add_option("SCENE.json", scene_path, "Scene file (JSON)")->required()->type_name("FILE");
     app.add_option("--out", out_dir, "Output directory (default: output/<scene-name>)")
         ->type_name("DIR");
@@ -87,6 +87,9 @@ int main(int argc, char** argv) {
         ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
     app.add_flag("--no-video", no_video, "Do not write the MP4 video");
     app.add_flag("--quiet", quiet, "No progress bar and no summary on stderr");
+    app.add_flag("--profile", profile,
+                 "Print the wall time of each stage (neighbours, density, predictor, PPE "
+                 "assembly and solve, correction, bodies, shifting, render, encode) at exit");
     app.add_flag("--print-hash", print_hash,
                  "Print the hash of the last rendered frame's pixels on stdout");
 
@@ -111,6 +114,7 @@ int main(int argc, char** argv) {
         const isph::RunSummary sum = isph::run(spec, opt);
 
         if (print_hash) std::cout << sum.final_image_hash << std::endl;
+        if (profile) std::cerr << sum.profile;
         if (!quiet)
             std::fprintf(stderr,
                          "isph-render: %s: %d frames, %lld steps to t = %g s in %.1f s; "

@@ -10,7 +10,11 @@
 #include <limits>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <iomanip>
 #include <regex>
+#include <sstream>
+#include <string>
+#include <tuple>
 #include <system_error>
 
 #include "app/atomic_write.hpp"
@@ -148,9 +152,11 @@ struct StepStats {
     double dt_min = std::numeric_limits<double>::infinity(), dt_max = 0;  // [s]
     int last_iterations = 0;
     long long pushed_out = 0;  // fluid particles put back out of a body (safety net)
+    long long setups = 0;      // preconditioner hierarchies built (amg-pcg)
 
     void add(const StepReport& r) {
         ++solves;
+        setups += r.ppe.preconditioner_setup;
         pushed_out += r.pushed_out;
         iterations_sum += r.ppe.iterations;
         iterations_max = std::max(iterations_max, r.ppe.iterations);
@@ -228,11 +234,56 @@ class Driver {
         }
         wall_ = seconds_since(start);
         write_run_json("done", "", nlohmann::json::object());
-        return RunSummary{out_.root.string(), state_.step, frames_,
-                          state_.time,        wall_,       final_hash_};
+        return RunSummary{out_.root.string(), state_.step, frames_, state_.time,
+                          wall_,              final_hash_, profile_table()};
     }
 
    private:
+    // the stages of the run with their wall time and share (isph-render --profile)
+    std::string profile_table() const {
+        const StageTimes& st = step_times_;
+        std::ostringstream ppe_note, setup_note;
+        if (stats_.solves > 0) {
+            ppe_note << std::setprecision(3) << prm_.ppe.solver << ": "
+                     << static_cast<double>(stats_.iterations_sum) / static_cast<double>(stats_.solves)
+                     << " iterations a solve (max " << stats_.iterations_max << "), residual max "
+                     << stats_.residual_max << " (tolerance " << prm_.ppe.tolerance << ")";
+            setup_note << stats_.setups << " preconditioner setups";
+        }
+        const std::vector<std::tuple<std::string, double, std::string>> rows = {
+            {"neighbours", st.neighbours, ""},
+            {"density + surface", st.density, ""},
+            {"predictor", st.predictor, ""},
+            {"ppe assembly", st.ppe_assembly, ""},
+            {"ppe solve", st.ppe_solve, ppe_note.str()},
+            {"  of which setup", st.ppe_setup, setup_note.str()},
+            {"correction", st.correction, ""},
+            {"bodies", st.bodies, prm_.bodies.empty() ? "no bodies: stage skipped" : ""},
+            {"shifting", st.shifting, ""},
+            {"render", out_times_.render, ""},
+            {"png", out_times_.png, ""},
+            {"video encode", out_times_.video, ""},
+            {"vtk", out_times_.vtk, ""},
+            {"probes", out_times_.probes, ""},
+            {"other", std::max(0.0, wall_ - st.total() - out_times_.total()), ""},
+        };
+        std::ostringstream o;
+        o << "stage                time [s]   share\n";
+        char line[160];
+        for (const auto& [name, sec, note] : rows) {
+            std::snprintf(line, sizeof line, "%-20s %9.3f  %5.1f%%", name.c_str(), sec,
+                          wall_ > 0 ? 100.0 * sec / wall_ : 0.0);
+            o << line << (note.empty() ? "" : "  " + note) << "\n";
+        }
+        std::snprintf(line, sizeof line, "%-20s %9.3f  %lld steps, %.4g particle-steps/s\n",
+                      "total", wall_, state_.step,
+                      wall_ > 0 ? static_cast<double>(state_.particles.size()) *
+                                      static_cast<double>(state_.step) / wall_
+                                : 0.0);
+        o << line;
+        return o.str();
+    }
+
     // every sink of output k at the current state
     void write_outputs(int k) {
         if (render_) {
@@ -370,6 +421,7 @@ class Driver {
             {"predictor", st.predictor},
             {"ppe_assembly", st.ppe_assembly},
             {"ppe_solve", st.ppe_solve},
+            {"ppe_setup", st.ppe_setup},
             {"correction", st.correction},
             {"bodies", st.bodies},
             {"shifting", st.shifting},
@@ -390,6 +442,7 @@ class Driver {
                                     : json(nullptr)},
             {"iterations_max", stats_.iterations_max},
             {"relative_residual_max", stats_.residual_max},
+            {"preconditioner_setups", stats_.setups},
         };
         j["dt"] = {{"min", finite_or_null(stats_.dt_min)},
                    {"max", stats_.solves > 0 ? json(stats_.dt_max) : json(nullptr)}};

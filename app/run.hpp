@@ -37,6 +37,7 @@ struct RunSummary {
     double simulated_time = 0;     // [s]
     double wall_time = 0;          // [s]
     std::string final_image_hash;  // image_hash() of the last frame; empty if none rendered
+    std::string profile;           // the stage table (--profile), as in run.json's wall_time
 };
 
 /// "output/<scene-name>" (relative to the working directory).
