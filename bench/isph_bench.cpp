@@ -86,8 +86,9 @@ int main(int argc, char** argv) {
                     times.ppe_solve, times.ppe_setup, times.correction, times.bodies, times.shifting);
         if (dam) {
             const FrontFit fit = fit_front(front, read_martin_moyce(shared + "/reference/dam_break_martin_moyce.csv"));
-            std::printf(", \"front_rms_unshifted\": %.4f, \"front_shift_dT\": %.3f, \"front_rms_shifted\": %.4f",
-                        fit.unshifted, fit.shift, fit.shifted);
+            std::printf(", \"front_rms_unshifted\": %.4f, \"front_shift_dT\": %.3f, \"front_rms_shifted\": %.4f, "
+                        "\"front_final\": %.5f",
+                        fit.unshifted, fit.shift, fit.shifted, front.back().Z);
         } else {
             double e2 = 0;
             for (std::size_t i = 0; i < s.particles.size(); ++i)

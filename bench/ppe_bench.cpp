@@ -15,6 +15,7 @@
 #include "isph_step.hpp"
 #include "ppe_solver.hpp"
 #include "scene/scene_builder.hpp"
+#include "sph_operators.hpp"
 #include "scene/scene_loader.hpp"
 
 using namespace isph;
@@ -72,6 +73,39 @@ int main(int argc, char** argv) {
                 minrow = std::min(minrow, rs);
             }
             std::fprintf(stderr, "off-diagonals > 0: %ld of %ld; min row sum %g\n", pos, off, minrow);
+        }
+        // memory bandwidth: STREAM-style triad on arrays far beyond the caches, then the PPE's
+        // matrix-vector product and a neighbour loop (number density) as a fraction of it
+        {
+            auto best_of = [](int reps, auto&& f) {
+                double best = 1e300;
+                for (int r = 0; r < reps; ++r) {
+                    const auto t0 = std::chrono::steady_clock::now();
+                    f();
+                    best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+                }
+                return best;
+            };
+            const Index m = 20'000'000;
+            std::vector<double> xa(m, 1.0), xb(m, 2.0), xc(m, 0.5);
+            const double t_triad = best_of(5, [&] { for_each_index(m, [&](Index i) { xa[i] = xb[i] + 3.0 * xc[i]; }); });
+            const double stream = 24.0 * m / t_triad / 1e9;
+            std::vector<Real> xv(static_cast<std::size_t>(n), 1.0), yv(static_cast<std::size_t>(n));
+            const double t_mv = best_of(20, [&] { A.multiply(xv, yv); });
+            const double mv_bytes = double(A.nnz()) * (8 + 4) + double(n) * (4 + 8 + 8);
+            const NeighbourList<2>& nb = ws.nbrs;
+            const Index np = nb.rows();
+            std::vector<Real> nd(static_cast<std::size_t>(np));
+            const Real W0 = prm.kernel.W(0);
+            const double t_nb = best_of(20, [&] {
+                for_each_index(np, [&](Index i) { nd[i] = sph::number_density<2>(i, nb, prm.volume, W0); });
+            });
+            const double nb_bytes = double(nb.j.size()) * (4 + sizeof(Pair<2>)) + double(np) * (4 + 8);
+            std::printf("{\"stream_triad_GBs\": %.2f, \"matvec_GBs\": %.2f, \"matvec_fraction\": %.2f, "
+                        "\"neighbour_loop_GBs\": %.2f, \"neighbour_fraction\": %.2f, \"threads\": %d}\n",
+                        stream, mv_bytes / t_mv / 1e9, mv_bytes / t_mv / 1e9 / stream,
+                        nb_bytes / t_nb / 1e9, nb_bytes / t_nb / 1e9 / stream, threads);
+            std::fflush(stdout);
         }
         struct Case { std::string name; std::string solver; AmgOptions amg; double tol; };
         std::vector<Case> cases;

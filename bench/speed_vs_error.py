@@ -1,0 +1,139 @@
+#!/usr/bin/env python3
+"""Speed against error for every PPE solver and tolerance (issue 6).
+
+Runs isph-bench on still water (L2 pressure error against rho g (H - y)) and the dam break
+(surge-front RMS against Martin & Moyce, and the change of the final front against the same
+resolution's 1e-9 run of the reference solver) at three resolutions, with each solver and
+tolerance, one after another on the same machine. Writes to output/report/:
+  speed_vs_error.csv, speed_vs_error.md, speed_vs_error.png
+Usage: /usr/bin/python3 bench/speed_vs_error.py [--quick] [--threads N]
+"""
+import argparse
+import csv
+import json
+import os
+import platform
+import subprocess
+import sys
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+OUT = os.path.join(ROOT, "output", "report")
+
+SOLVERS = [("jacobi-pcg", [1e-9, 1e-6]), ("ic-pcg", [1e-9, 1e-6]),
+           ("amg-pcg", [1e-9, 1e-6, 1e-4, 1e-3])]
+# (scene, label, resolution overrides, extra overrides)
+CASES = [
+    ("still_water", "H/20", ["d0=0.05"], ["time.end=1.0"]),
+    ("still_water", "H/40", ["d0=0.025"], ["time.end=1.0"]),
+    ("still_water", "H/80", ["d0=0.0125"], ["time.end=1.0"]),
+    ("dam_break", "a/20", ["d0=0.01"], ["time.end=0.26"]),
+    ("dam_break", "a/40", ["d0=0.005"], ["time.end=0.26"]),
+    ("dam_break", "a/80", ["d0=0.0025"], ["time.end=0.26"]),
+]
+
+
+def run(scene, sets, threads):
+    cmd = [os.path.join(ROOT, "build", "isph-bench"), os.path.join(ROOT, "scenes", scene + ".json"),
+           "--threads", str(threads), "--shared", os.path.join(ROOT, "..", "shared")]
+    for s in sets:
+        cmd += ["--set", s]
+    env = dict(os.environ, OMP_WAIT_POLICY="PASSIVE")
+    p = subprocess.run(cmd, capture_output=True, text=True, env=env)
+    if p.returncode != 0:
+        return {"failed": p.stderr.strip().splitlines()[-1] if p.stderr.strip() else f"exit {p.returncode}"}
+    return json.loads(p.stdout.strip().splitlines()[-1])
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--quick", action="store_true", help="the two coarser resolutions only")
+    ap.add_argument("--threads", type=int, default=2)
+    a = ap.parse_args()
+    os.makedirs(OUT, exist_ok=True)
+    cases = [c for c in CASES if not (a.quick and c[1] in ("H/80", "a/80"))]
+    rows = []
+    for scene, label, res, extra in cases:
+        ref_front = None
+        for solver, tols in SOLVERS:
+            for tol in tols:
+                r = run(scene, res + extra + [f"solver.type={solver}", f"solver.tolerance={tol}"], a.threads)
+                row = {"scene": scene, "resolution": label, "solver": solver, "tolerance": tol}
+                if "failed" in r:
+                    row["status"] = "failed: " + r["failed"]
+                    rows.append(row)
+                    print(row, flush=True)
+                    continue
+                st = r["stages_s"]
+                row.update(status="ok", particles=r["particles"], fluid=r["fluid"], steps=r["steps"],
+                           wall_s=r["wall_s"], ppe_solve_s=st["ppe_solve"], ppe_setup_s=st["ppe_setup"],
+                           particle_steps_per_s=r["particle_steps_per_s"],
+                           iterations_mean=r["ppe_iterations_mean"])
+                if scene == "dam_break":
+                    row["error"] = r["front_rms_shifted"]
+                    row["error_name"] = "front RMS vs Martin & Moyce (shifted)"
+                    if solver == "jacobi-pcg" and tol == 1e-9:
+                        ref_front = r["front_final"]
+                    row["vs_reference"] = abs(r["front_final"] - ref_front) if ref_front is not None else ""
+                else:
+                    row["error"] = r["p_l2_error"]
+                    row["error_name"] = "L2 p error / rho g H"
+                rows.append(row)
+                print(json.dumps(row), flush=True)
+    keys = ["scene", "resolution", "solver", "tolerance", "status", "particles", "fluid", "steps", "wall_s",
+            "ppe_solve_s", "ppe_setup_s", "particle_steps_per_s", "iterations_mean", "error", "error_name",
+            "vs_reference"]
+    with open(os.path.join(OUT, "speed_vs_error.csv"), "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=keys, extrasaction="ignore")
+        w.writeheader()
+        for r in rows:
+            w.writerow(r)
+    machine = f"{platform.machine()}, {os.cpu_count()} cores, {a.threads} threads"
+    with open(os.path.join(OUT, "speed_vs_error.md"), "w") as f:
+        f.write(f"# Speed against error ({machine})\n\n"
+                f"Command: `/usr/bin/python3 bench/speed_vs_error.py{' --quick' if a.quick else ''}`. "
+                "Still water: L2 pressure error / rho g H after 1 s. Dam break (a = 0.2 m, to T = 2.57): "
+                "surge-front RMS against Martin & Moyce after the best time shift; 'vs 1e-9' is the change of "
+                "the final front position / a against jacobi-pcg at 1e-9 at the same resolution.\n\n")
+        f.write("| scene | res. | solver | tol. | particles | steps | wall [s] | PPE solve [s] | it./solve | "
+                "particle-steps/s | error | vs 1e-9 |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n")
+        for r in rows:
+            if r["status"] != "ok":
+                f.write(f"| {r['scene']} | {r['resolution']} | {r['solver']} | {r['tolerance']:g} | {r['status']} |"
+                        " | | | | | | |\n")
+                continue
+            vs = r.get("vs_reference", "")
+            f.write(f"| {r['scene']} | {r['resolution']} | {r['solver']} | {r['tolerance']:g} | {r['particles']} | "
+                    f"{r['steps']} | {r['wall_s']:.2f} | {r['ppe_solve_s']:.2f} | {r['iterations_mean']:.1f} | "
+                    f"{r['particle_steps_per_s']:.3g} | {100 * r['error']:.3f}% | "
+                    f"{'' if vs == '' else f'{vs:.1e}'} |\n")
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, axes = plt.subplots(1, 2, figsize=(13, 5))
+    markers = {"jacobi-pcg": "o", "ic-pcg": "s", "amg-pcg": "^"}
+    for ax, scene in zip(axes, ["still_water", "dam_break"]):
+        for res in sorted({r["resolution"] for r in rows if r["scene"] == scene}):
+            for solver, _ in SOLVERS:
+                pts = [r for r in rows if r["scene"] == scene and r["resolution"] == res and r["solver"] == solver
+                       and r["status"] == "ok"]
+                if not pts:
+                    continue
+                ax.plot([p["wall_s"] for p in pts], [100 * p["error"] for p in pts], markers[solver] + "-",
+                        label=f"{solver} {res}")
+                for p in pts:
+                    ax.annotate(f"{p['tolerance']:.0e}", (p["wall_s"], 100 * p["error"]), fontsize=6)
+        ax.set_xscale("log")
+        ax.set_xlabel("wall time [s]")
+        ax.set_ylabel(("front RMS vs Martin & Moyce" if scene == "dam_break" else "L2 p error / rho g H") + " [%]")
+        ax.set_title(scene.replace("_", " "))
+        ax.grid(True, which="both", alpha=0.3)
+        ax.legend(fontsize=7)
+    fig.suptitle(f"isph: error against wall time, each PPE solver and tolerance ({machine})")
+    fig.tight_layout()
+    fig.savefig(os.path.join(OUT, "speed_vs_error.png"), dpi=150)
+    print(f"wrote {OUT}/speed_vs_error.csv, .md, .png", file=sys.stderr)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
