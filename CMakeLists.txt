@@ -36,6 +36,9 @@ find_package(CLI11 CONFIG QUIET)
 find_package(MPI REQUIRED COMPONENTS C)
 find_path(HYPRE_INCLUDE_DIR HYPRE.h PATH_SUFFIXES hypre REQUIRED)
 find_library(HYPRE_LIBRARY HYPRE REQUIRED)
+# CHOLMOD (SuiteSparse) for the direct 2D solver, through Eigen's CholmodSupport
+find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
+find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
 
 set(ISPH_FONT_PATH "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf" CACHE FILEPATH "TrueType font for labels")
 

@@ -3,6 +3,7 @@
 //   isph-bench SCENE.json [--threads N] [--set path=value]... [--shared DIR]
 // Prints one JSON object per run on stdout.
 #include <omp.h>
+#include <sys/resource.h>
 
 #include <chrono>
 #include <cmath>
@@ -21,17 +22,19 @@ using namespace isph;
 
 int main(int argc, char** argv) {
     if (argc < 2) {
-        std::cerr << "usage: isph-bench SCENE.json [--threads N] [--set path=value]... [--shared DIR]\n";
+        std::cerr << "usage: isph-bench SCENE.json [--threads N] [--steps N] [--set path=value]... [--shared DIR]\n";
         return 2;
     }
     std::string scene = argv[1], shared = "../shared";
     std::vector<std::string> sets;
     int threads = omp_get_max_threads();
+    long long max_steps = -1;  // --steps N: stop after N steps (scaling runs)
     for (int k = 2; k < argc; ++k) {
         const std::string a = argv[k];
         if (a == "--threads" && k + 1 < argc) threads = std::stoi(argv[++k]);
         else if (a == "--set" && k + 1 < argc) sets.push_back(argv[++k]);
         else if (a == "--shared" && k + 1 < argc) shared = argv[++k];
+        else if (a == "--steps" && k + 1 < argc) max_steps = std::stoll(argv[++k]);
         else { std::cerr << "isph-bench: unknown argument " << a << "\n"; return 2; }
     }
     omp_set_num_threads(threads);
@@ -56,7 +59,7 @@ int main(int argc, char** argv) {
         const double sample = dam ? 0.0025 * std::sqrt(a / 0.2) : prm.output_interval;
         const auto t0 = std::chrono::steady_clock::now();
         double t_next = sample;
-        while (s.time < prm.t_end) {
+        while (s.time < prm.t_end && (max_steps < 0 || s.step < max_steps)) {
             t_next = std::min(t_next, prm.t_end);
             const StepReport r = advance<2>(prm, s, ws, t_next);
             times += r.times;
@@ -79,6 +82,10 @@ int main(int argc, char** argv) {
                     wall, double(s.particles.size()) * s.step / wall,
                     (times.ppe_solve + times.ppe_assembly) / wall, double(its) / s.step, its_max,
                     min_pair / prm.d0);
+        rusage ru{};
+        getrusage(RUSAGE_SELF, &ru);
+        std::printf(", \"peak_rss_MB\": %.1f, \"peak_rss_bytes_per_particle\": %.0f",
+                    ru.ru_maxrss / 1024.0, ru.ru_maxrss * 1024.0 / double(s.particles.size()));
         std::printf(", \"stages_s\": {\"neighbours\": %.3f, \"density\": %.3f, \"predictor\": %.3f, "
                     "\"ppe_assembly\": %.3f, \"ppe_solve\": %.3f, \"ppe_setup\": %.3f, \"correction\": %.3f, "
                     "\"bodies\": %.3f, \"shifting\": %.3f}",

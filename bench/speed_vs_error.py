@@ -20,7 +20,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 OUT = os.path.join(ROOT, "output", "report")
 
 SOLVERS = [("jacobi-pcg", [1e-9, 1e-6]), ("ic-pcg", [1e-9, 1e-6]),
-           ("amg-pcg", [1e-9, 1e-6, 1e-4, 1e-3])]
+           ("amg-pcg", [1e-9, 1e-6, 1e-4, 1e-3]), ("cholmod", [1e-9])]
 # (scene, label, resolution overrides, extra overrides)
 CASES = [
     ("still_water", "H/20", ["d0=0.05"], ["time.end=1.0"]),
@@ -110,7 +110,7 @@ def main():
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     fig, axes = plt.subplots(1, 2, figsize=(13, 5))
-    markers = {"jacobi-pcg": "o", "ic-pcg": "s", "amg-pcg": "^"}
+    markers = {"jacobi-pcg": "o", "ic-pcg": "s", "amg-pcg": "^", "cholmod": "D"}
     for ax, scene in zip(axes, ["still_water", "dam_break"]):
         for res in sorted({r["resolution"] for r in rows if r["scene"] == scene}):
             for solver, _ in SOLVERS:

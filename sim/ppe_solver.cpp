@@ -1,5 +1,6 @@
 #include "ppe_solver.hpp"
 
+#include <Eigen/CholmodSupport>
 #include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseCore>
 #include <algorithm>
@@ -195,9 +196,41 @@ SolveReport solve_amg_pcg(const CsrMatrix& A, std::span<const Real> b, std::span
     return out;
 }
 
+SolveReport solve_cholmod(const CsrMatrix& A, std::span<const Real> b, std::span<Real> p,
+                          Real tolerance) {
+    SolveReport rep;
+    Real bnorm = 0;
+    if (trivial(A, b, p, bnorm, rep)) return rep;
+    const Index n = A.rows;
+    using SpMat = Eigen::SparseMatrix<Real, Eigen::ColMajor, int>;
+    std::vector<Eigen::Triplet<Real, int>> t;
+    t.reserve(static_cast<std::size_t>(A.nnz()) / 2 + static_cast<std::size_t>(n));
+    for (Index i = 0; i < n; ++i)
+        for (Index k = A.row_ptr[i]; k < A.row_ptr[i + 1]; ++k)
+            if (A.col[k] <= i) t.emplace_back(static_cast<int>(i), static_cast<int>(A.col[k]), A.val[k]);
+    SpMat L(static_cast<int>(n), static_cast<int>(n));
+    L.setFromTriplets(t.begin(), t.end());
+    Eigen::CholmodSupernodalLLT<SpMat, Eigen::Lower> llt;
+    llt.compute(L);
+    if (llt.info() != Eigen::Success) {
+        rep.converged = false;
+        rep.relative_residual = 1;
+        return rep;
+    }
+    Eigen::Map<const Eigen::VectorXd> bm(b.data(), static_cast<Eigen::Index>(n));
+    Eigen::Map<Eigen::VectorXd>(p.data(), static_cast<Eigen::Index>(n)) = llt.solve(bm);
+    std::vector<Real> q(static_cast<std::size_t>(n));
+    A.multiply(p, q);
+    rep.relative_residual =
+        std::sqrt(fixed_order_sum(n, [&](Index i) { return (b[i] - q[i]) * (b[i] - q[i]); })) / bnorm;
+    rep.converged = rep.relative_residual <= tolerance;
+    return rep;
+}
+
 SolveReport solve_ppe(const PpeParams& c, const CsrMatrix& A, std::span<const Real> b,
                       std::span<Real> p, PpeSolverCache& cache, RowIdentity rows) {
     if (c.solver == "ic-pcg") return solve_ic_pcg(A, b, p, c.tolerance, c.max_iterations);
+    if (c.solver == "cholmod") return solve_cholmod(A, b, p, c.tolerance);
     if (c.solver == "amg-pcg")
         return solve_amg_pcg(A, b, p, c.tolerance, c.max_iterations, cache, c.amg_reuse, c.amg, rows);
     return solve_jacobi_pcg(A, b, p, c.tolerance, c.max_iterations);

@@ -32,7 +32,7 @@ struct PpeSolverCache {
 
 /// The solver of a run, as named in the scene's solver block.
 struct PpeParams {
-    std::string solver = "amg-pcg";  // jacobi-pcg | ic-pcg | amg-pcg (the default, by measurement)
+    std::string solver = "amg-pcg";  // jacobi-pcg | ic-pcg | amg-pcg (the default, by measurement) | cholmod
     Real tolerance = 1e-9;
     int max_iterations = 10000;
     int amg_reuse = 1;                // amg-pcg: keep a hierarchy for this many solves
@@ -50,6 +50,13 @@ SolveReport solve_jacobi_pcg(const CsrMatrix& A, std::span<const Real> b, std::s
 /// factorisation fails.
 SolveReport solve_ic_pcg(const CsrMatrix& A, std::span<const Real> b, std::span<Real> p,
                          Real tolerance, int max_iterations);
+
+/// Direct solve by CHOLMOD's supernodal Cholesky factorisation (SuiteSparse, via Eigen),
+/// analysed and factored on every call (the pattern changes every step). Exact to round-off: the
+/// report has 0 iterations and the true residual. With Debian's reference BLAS it is sequential,
+/// so bit-identical for any thread count. Meant for 2D: the fill-in of 3D factors is large.
+SolveReport solve_cholmod(const CsrMatrix& A, std::span<const Real> b, std::span<Real> p,
+                          Real tolerance);
 
 /// Which particle each row is (rows of A in order), so that a preconditioner built for an earlier
 /// step's unknowns can serve this step's. Empty: rows are taken as the same unknowns when the

@@ -251,6 +251,26 @@ TEST(PpeSolverAmg, KeptHierarchyServesChangedUnknowns) {
     EXPECT_LE(rk3.iterations, 2 * rf3.iterations) << rk3.iterations << " vs fresh " << rf3.iterations;
 }
 
+// CHOLMOD: the direct solve gives Jacobi-PCG's solution with a residual at round-off, and the
+// same bits for 1 and 2 threads
+TEST(PpeSolverCholmod, DirectSolveMatchesIterativeAndIsBitIdentical) {
+    const CsrMatrix A = poisson(80);
+    const std::vector<Real> b = rhs(A.rows);
+    std::vector<Real> pj(A.rows, 0.0), p1(A.rows, 0.0), p2(A.rows, 0.0);
+    solve_jacobi_pcg(A, b, pj, 1e-12, 10000);
+    const int saved = omp_get_max_threads();
+    omp_set_num_threads(1);
+    const SolveReport rep = solve_ppe("cholmod", A, b, p1, 1e-9, 1);
+    omp_set_num_threads(2);
+    solve_ppe("cholmod", A, b, p2, 1e-9, 1);
+    omp_set_num_threads(saved);
+    ASSERT_TRUE(rep.converged);
+    EXPECT_EQ(rep.iterations, 0);
+    EXPECT_LE(rep.relative_residual, 1e-13);
+    EXPECT_LE(max_rel_diff(p1, pj), 1e-10);
+    EXPECT_EQ(0, std::memcmp(p1.data(), p2.data(), p1.size() * sizeof(Real)));
+}
+
 // the sparser copy AMG is built on: symmetric, row sums kept, strong entries kept, weak dropped
 TEST(PpeSolverAmg, SparsifiedCopyKeepsRowSumsAndSymmetry) {
     CsrMatrix A;  // 3 unknowns: a strong pair (0,1) and weak links to 2

@@ -329,7 +329,7 @@ std::vector<BadScene> bad_scenes() {
             "/render/colormap",
             {"expected one of \"viridis\", \"cividis\", \"jet\", got \"rainbow\""}),
         bad("UnknownSolverType", patched(R"({"solver": {"type": "cg"}})"), "/solver/type",
-            {"expected one of \"jacobi-pcg\", \"ic-pcg\", \"amg-pcg\", got \"cg\""}),
+            {"expected one of \"jacobi-pcg\", \"ic-pcg\", \"amg-pcg\", \"cholmod\", got \"cg\""}),
         bad("MisspeltWallTypeSuggests",
             patched(R"({"walls": [{"type": "tnak", "min": [0, 0], "max": [1, 0.5]}]})"),
             "/walls/0/type", {"(did you mean \"tank\"?)"}),
