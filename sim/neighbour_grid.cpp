@@ -4,8 +4,6 @@
 #include <cmath>
 #include <stdexcept>
 
-#include <omp.h>
-
 #include "parallel.hpp"
 
 namespace isph {
@@ -90,45 +88,31 @@ void build_neighbours(std::span<const Vec<D>> x, const QuinticKernel<D>& kernel,
         std::sort(js.begin(), js.end());
     };
 
-    // one pass: each thread fills its own contiguous block of rows in scratch, then the blocks
-    // are copied in order (the result does not depend on the split)
+    // pass 1 counts, pass 2 fills each row in place (no per-thread copy of the list: the pair
+    // list is the largest array of a run, so it exists once)
     std::vector<Index> count(static_cast<std::size_t>(n));
-    const int nt_max = omp_get_max_threads();
-    grid.block_j.resize(static_cast<std::size_t>(nt_max));
-    grid.block_pair.resize(static_cast<std::size_t>(nt_max));
-#pragma omp parallel
-    {
-        const int t = omp_get_thread_num(), nt = omp_get_num_threads();
-        const Index a = static_cast<Index>(static_cast<long long>(n) * t / nt);
-        const Index b = static_cast<Index>(static_cast<long long>(n) * (t + 1) / nt);
-        std::vector<Index>& J = grid.block_j[static_cast<std::size_t>(t)];
-        std::vector<Pair<D>>& P = grid.block_pair[static_cast<std::size_t>(t)];
-        J.clear();
-        P.clear();
+    for_each_index(n, [&](Index i) {
         thread_local std::vector<Index> js;
-        for (Index i = a; i < b; ++i) {
-            gather(i, js);
-            count[i] = static_cast<Index>(js.size());
-            for (const Index j : js) {
-                const Vec<D> rij = x[i] - x[j];
-                const Real r = std::sqrt(rij.squaredNorm());
-                const Real dW = kernel.dW(r);
-                J.push_back(j);
-                P.push_back(Pair<D>{rij, r, kernel.W(r), dW, r > 0 ? dW / r : 0.0});
-            }
+        gather(i, js);
+        count[i] = static_cast<Index>(js.size());
+    });
+    for (Index i = 0; i < n; ++i) nbrs.offset[i + 1] = nbrs.offset[i] + count[i];
+    const std::size_t nnz = static_cast<std::size_t>(nbrs.offset[n]);
+    nbrs.j.resize(nnz);
+    nbrs.pair.resize(nnz);
+    for_each_index(n, [&](Index i) {
+        thread_local std::vector<Index> js;
+        gather(i, js);
+        Index k = nbrs.offset[i];
+        for (const Index j : js) {
+            const Vec<D> rij = x[i] - x[j];
+            const Real r = std::sqrt(rij.squaredNorm());
+            const Real dW = kernel.dW(r);
+            nbrs.j[k] = j;
+            nbrs.pair[k] = Pair<D>{rij, r, kernel.W(r), dW, r > 0 ? dW / r : 0.0};
+            ++k;
         }
-#pragma omp barrier
-#pragma omp single
-        {
-            for (Index i = 0; i < n; ++i) nbrs.offset[i + 1] = nbrs.offset[i] + count[i];
-            const std::size_t nnz = static_cast<std::size_t>(nbrs.offset[n]);
-            nbrs.j.resize(nnz);
-            nbrs.pair.resize(nnz);
-        }
-        const std::size_t at = static_cast<std::size_t>(nbrs.offset[a]);
-        std::copy(J.begin(), J.end(), nbrs.j.begin() + static_cast<std::ptrdiff_t>(at));
-        std::copy(P.begin(), P.end(), nbrs.pair.begin() + static_cast<std::ptrdiff_t>(at));
-    }
+    });
 }
 
 template void build_neighbours<2>(std::span<const Vec<2>>, const QuinticKernel<2>&, CellGrid<2>&,

@@ -45,8 +45,6 @@ struct CellGrid {
     std::vector<Index> cell_start;  // (ncells+1)
     std::vector<Index> sorted;      // particle indices grouped by cell, ascending within a cell
     std::vector<Index> cell_of;     // (n)
-    std::vector<std::vector<Index>> block_j;        // per-thread rows being built
-    std::vector<std::vector<Pair<D>>> block_pair;   // per-thread pair geometry being built
 };
 
 /// Builds the neighbour list of all particles within the kernel support.
