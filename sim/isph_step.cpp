@@ -143,6 +143,10 @@ void initialise(const Params<D>& prm, SimState<D>& s, StepWorkspace<D>& ws) {
             s.grad_p[i] = (pa.kind[i] == Kind::Solid && prm.hydrostatic_bodies ? prm.rho0
                                                                                : pa.rho_ref[i]) *
                           prm.g;
+    // the AMG preconditioner starts MPI (~0.5 s, once per process) here, not inside a step's
+    // timed solve
+    if (prm.ppe.solver == "amg-pcg" && !ws.solver_cache.amg)
+        ws.solver_cache.amg = std::make_shared<AmgPreconditioner>(prm.ppe.amg);
 }
 
 template <int D>

@@ -58,9 +58,8 @@ void build_neighbours(std::span<const Vec<D>> x, const QuinticKernel<D>& kernel,
         for (Index i = 0; i < n; ++i) grid.sorted[fill[grid.cell_of[i]]++] = i;
     }
 
-    // the j within rc of particle i, ascending, into js
-    auto gather = [&](Index i, std::vector<Index>& js) {
-        js.clear();
+    // f(j) for every j within rc of particle i (in cell order)
+    auto scan = [&](Index i, auto&& f) {
         const Eigen::Matrix<Index, D, 1> ci = cell_coord(x[i]);
         Eigen::Matrix<Index, D, 1> lo_c, hi_c;
         for (int d = 0; d < D; ++d) {
@@ -75,7 +74,7 @@ void build_neighbours(std::span<const Vec<D>> x, const QuinticKernel<D>& kernel,
             const Index k_end = grid.cell_start[l0 + (hi_c[0] - lo_c[0]) + 1];
             for (Index k = grid.cell_start[l0]; k < k_end; ++k) {
                 const Index j = grid.sorted[k];
-                if (j != i && (x[i] - x[j]).squaredNorm() < rc2) js.push_back(j);
+                if (j != i && (x[i] - x[j]).squaredNorm() < rc2) f(j);
             }
         };
         Eigen::Matrix<Index, D, 1> c = lo_c;
@@ -85,24 +84,26 @@ void build_neighbours(std::span<const Vec<D>> x, const QuinticKernel<D>& kernel,
             for (c[2] = lo_c[2]; c[2] <= hi_c[2]; ++c[2])
                 for (c[1] = lo_c[1]; c[1] <= hi_c[1]; ++c[1]) scan_row(c);
         }
-        std::sort(js.begin(), js.end());
     };
 
     // pass 1 counts, pass 2 fills each row in place (no per-thread copy of the list: the pair
     // list is the largest array of a run, so it exists once)
     std::vector<Index> count(static_cast<std::size_t>(n));
     for_each_index(n, [&](Index i) {
-        thread_local std::vector<Index> js;
-        gather(i, js);
-        count[i] = static_cast<Index>(js.size());
+        Index c = 0;
+        scan(i, [&](Index) { ++c; });
+        count[i] = c;
     });
     for (Index i = 0; i < n; ++i) nbrs.offset[i + 1] = nbrs.offset[i] + count[i];
     const std::size_t nnz = static_cast<std::size_t>(nbrs.offset[n]);
     nbrs.j.resize(nnz);
     nbrs.pair.resize(nnz);
     for_each_index(n, [&](Index i) {
+        // the row's j ascending (a small int sort), then the pair geometry in that order
         thread_local std::vector<Index> js;
-        gather(i, js);
+        js.clear();
+        scan(i, [&](Index j) { js.push_back(j); });
+        std::sort(js.begin(), js.end());
         Index k = nbrs.offset[i];
         for (const Index j : js) {
             const Vec<D> rij = x[i] - x[j];

@@ -35,7 +35,7 @@ struct PpeParams {
     std::string solver = "amg-pcg";  // jacobi-pcg | ic-pcg | amg-pcg (the default, by measurement) | cholmod
     Real tolerance = 1e-9;
     int max_iterations = 10000;
-    int amg_reuse = 1;                // amg-pcg: keep a hierarchy for this many solves
+    int amg_reuse = 10;               // amg-pcg: keep a hierarchy for this many solves
     AmgOptions amg;                   // amg-pcg: BoomerAMG's settings
 };
 

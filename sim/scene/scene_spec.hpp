@@ -79,7 +79,7 @@ struct SolverSpec {
     std::string type = "amg-pcg";
     double tolerance = 1.0e-9;     // relative residual |Ax-b|/|b|
     int max_iterations = 10000;
-    int amg_reuse = 1;             // amg-pcg: solves one AMG hierarchy serves (1: every step)
+    int amg_reuse = 10;            // amg-pcg: solves one AMG hierarchy serves (1: every step)
 };
 
 struct ProbeSpec {

@@ -71,7 +71,7 @@ TEST(SceneLoader, MinimalSceneGivesDocumentedDefaults) {
     EXPECT_DOUBLE_EQ(s.time.dt_max, 1.0);
 
     EXPECT_EQ(s.solver.type, "amg-pcg");
-    EXPECT_EQ(s.solver.amg_reuse, 1);
+    EXPECT_EQ(s.solver.amg_reuse, 10);
     EXPECT_DOUBLE_EQ(s.solver.tolerance, 1e-9);
     EXPECT_EQ(s.solver.max_iterations, 10000);
 
