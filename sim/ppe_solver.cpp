@@ -14,6 +14,40 @@ namespace {
 Real dot(std::span<const Real> a, std::span<const Real> b) {
     return fixed_order_sum(static_cast<Index>(a.size()), [&](Index i) { return a[i] * b[i]; });
 }
+
+using SpMat = Eigen::SparseMatrix<Real, Eigen::ColMajor, int>;
+
+// the lower triangle of A, for Eigen's Cholesky-type factorisations
+SpMat lower_triangle(const CsrMatrix& A) {
+    const Index n = A.rows;
+    std::vector<Eigen::Triplet<Real, int>> t;
+    t.reserve(static_cast<std::size_t>(A.nnz()) / 2 + static_cast<std::size_t>(n));
+    for (Index i = 0; i < n; ++i)
+        for (Index k = A.row_ptr[i]; k < A.row_ptr[i + 1]; ++k)
+            if (A.col[k] <= i) t.emplace_back(static_cast<int>(i), static_cast<int>(A.col[k]), A.val[k]);
+    SpMat L(static_cast<int>(n), static_cast<int>(n));
+    L.setFromTriplets(t.begin(), t.end());
+    return L;
+}
+
+// 1 / a_ii (1 where the diagonal is not positive)
+std::vector<Real> inverse_diagonal(const CsrMatrix& A) {
+    std::vector<Real> inv(static_cast<std::size_t>(A.rows));
+    for_each_index(A.rows, [&](Index i) {
+        Real diag = 0;
+        for (Index k = A.row_ptr[i]; k < A.row_ptr[i + 1]; ++k)
+            if (A.col[k] == i) diag = A.val[k];
+        inv[i] = diag > 0 ? 1.0 / diag : 1.0;
+    });
+    return inv;
+}
+
+// |b - A p|, recomputed
+Real residual_norm(const CsrMatrix& A, std::span<const Real> b, std::span<const Real> p) {
+    std::vector<Real> q(static_cast<std::size_t>(A.rows));
+    A.multiply(p, q);
+    return std::sqrt(fixed_order_sum(A.rows, [&](Index i) { return (b[i] - q[i]) * (b[i] - q[i]); }));
+}
 }  // namespace
 
 namespace {
@@ -56,11 +90,8 @@ SolveReport pcg(const CsrMatrix& A, std::span<const Real> b, std::span<Real> p, 
         }
         if (breakdown) break;
     }
-    A.multiply(p, q);
-    const Real true_r =
-        std::sqrt(fixed_order_sum(n, [&](Index i) { return (b[i] - q[i]) * (b[i] - q[i]); }));
     rep.iterations = it;
-    rep.relative_residual = true_r / bnorm;
+    rep.relative_residual = residual_norm(A, b, p) / bnorm;
     rep.converged = rep.relative_residual <= tolerance;
     return rep;
 }
@@ -83,13 +114,7 @@ SolveReport solve_jacobi_pcg(const CsrMatrix& A, std::span<const Real> b, std::s
     Real bnorm = 0;
     if (trivial(A, b, p, bnorm, rep)) return rep;
     const Index n = A.rows;
-    std::vector<Real> inv_diag(n);
-    for_each_index(n, [&](Index i) {
-        Real diag = 0;
-        for (Index k = A.row_ptr[i]; k < A.row_ptr[i + 1]; ++k)
-            if (A.col[k] == i) diag = A.val[k];
-        inv_diag[i] = diag > 0 ? 1.0 / diag : 1.0;
-    });
+    const std::vector<Real> inv_diag = inverse_diagonal(A);
     return pcg(A, b, p, tolerance, max_iterations, bnorm,
                [&](const std::vector<Real>& r, std::vector<Real>& z) {
                    for_each_index(n, [&](Index i) { z[i] = inv_diag[i] * r[i]; });
@@ -104,14 +129,7 @@ SolveReport solve_ic_pcg(const CsrMatrix& A, std::span<const Real> b, std::span<
     const Index n = A.rows;
     // the lower triangle, for Eigen's incomplete Cholesky (with its AMD ordering and diagonal
     // scaling; sequential, so deterministic)
-    using SpMat = Eigen::SparseMatrix<Real, Eigen::ColMajor, int>;
-    std::vector<Eigen::Triplet<Real, int>> t;
-    t.reserve(static_cast<std::size_t>(A.nnz()) / 2 + static_cast<std::size_t>(n));
-    for (Index i = 0; i < n; ++i)
-        for (Index k = A.row_ptr[i]; k < A.row_ptr[i + 1]; ++k)
-            if (A.col[k] <= i) t.emplace_back(static_cast<int>(i), static_cast<int>(A.col[k]), A.val[k]);
-    SpMat L(static_cast<int>(n), static_cast<int>(n));
-    L.setFromTriplets(t.begin(), t.end());
+    const SpMat L = lower_triangle(A);
     Eigen::IncompleteCholesky<Real, Eigen::Lower, Eigen::AMDOrdering<int>> ic;
     ic.compute(L);
     if (ic.info() != Eigen::Success)  // not positive definite enough to factor
@@ -132,9 +150,7 @@ SolveReport solve_amg_pcg(const CsrMatrix& A, std::span<const Real> b, std::span
     const Index n = A.rows;
     {
         // a warm start that already meets the tolerance needs no hierarchy (still water)
-        std::vector<Real> q(static_cast<std::size_t>(n));
-        A.multiply(p, q);
-        const Real r0 = std::sqrt(fixed_order_sum(n, [&](Index i) { return (b[i] - q[i]) * (b[i] - q[i]); }));
+        const Real r0 = residual_norm(A, b, p);
         if (r0 <= tolerance * bnorm) {
             rep.relative_residual = r0 / bnorm;
             rep.converged = true;
@@ -170,14 +186,8 @@ SolveReport solve_amg_pcg(const CsrMatrix& A, std::span<const Real> b, std::span
         // its diagonal)
         const Index m = amg.rows();
         std::vector<Index> old_row(static_cast<std::size_t>(n));
-        std::vector<Real> inv_diag(static_cast<std::size_t>(n));
-        for_each_index(n, [&](Index r) {
-            old_row[r] = cache.amg_row_of_particle[ids.particle_of_row[r]];
-            Real diag = 0;
-            for (Index k = A.row_ptr[r]; k < A.row_ptr[r + 1]; ++k)
-                if (A.col[k] == r) diag = A.val[k];
-            inv_diag[r] = diag > 0 ? 1.0 / diag : 1.0;
-        });
+        for_each_index(n, [&](Index r) { old_row[r] = cache.amg_row_of_particle[ids.particle_of_row[r]]; });
+        const std::vector<Real> inv_diag = inverse_diagonal(A);
         std::vector<Real> r_old(static_cast<std::size_t>(m)), z_old(static_cast<std::size_t>(m));
         out = pcg(A, b, p, tolerance, max_iterations, bnorm,
                   [&](const std::vector<Real>& r, std::vector<Real>& z) {
@@ -202,14 +212,7 @@ SolveReport solve_cholmod(const CsrMatrix& A, std::span<const Real> b, std::span
     Real bnorm = 0;
     if (trivial(A, b, p, bnorm, rep)) return rep;
     const Index n = A.rows;
-    using SpMat = Eigen::SparseMatrix<Real, Eigen::ColMajor, int>;
-    std::vector<Eigen::Triplet<Real, int>> t;
-    t.reserve(static_cast<std::size_t>(A.nnz()) / 2 + static_cast<std::size_t>(n));
-    for (Index i = 0; i < n; ++i)
-        for (Index k = A.row_ptr[i]; k < A.row_ptr[i + 1]; ++k)
-            if (A.col[k] <= i) t.emplace_back(static_cast<int>(i), static_cast<int>(A.col[k]), A.val[k]);
-    SpMat L(static_cast<int>(n), static_cast<int>(n));
-    L.setFromTriplets(t.begin(), t.end());
+    const SpMat L = lower_triangle(A);
     Eigen::CholmodSupernodalLLT<SpMat, Eigen::Lower> llt;
     llt.compute(L);
     if (llt.info() != Eigen::Success) {
@@ -219,10 +222,7 @@ SolveReport solve_cholmod(const CsrMatrix& A, std::span<const Real> b, std::span
     }
     Eigen::Map<const Eigen::VectorXd> bm(b.data(), static_cast<Eigen::Index>(n));
     Eigen::Map<Eigen::VectorXd>(p.data(), static_cast<Eigen::Index>(n)) = llt.solve(bm);
-    std::vector<Real> q(static_cast<std::size_t>(n));
-    A.multiply(p, q);
-    rep.relative_residual =
-        std::sqrt(fixed_order_sum(n, [&](Index i) { return (b[i] - q[i]) * (b[i] - q[i]); })) / bnorm;
+    rep.relative_residual = residual_norm(A, b, p) / bnorm;
     rep.converged = rep.relative_residual <= tolerance;
     return rep;
 }

@@ -67,3 +67,43 @@ TEST(DamBreak, BitIdenticalForOneAndTwoThreads) {
 
 }  // namespace
 }  // namespace isph
+
+namespace isph {
+namespace {
+
+// The PPE solvers are interchangeable: each solves the same system to the same tolerance, so the
+// dam break run with the paper's Jacobi-PCG, the default amg-pcg (hierarchy kept for 10 solves)
+// and the direct cholmod ends with the same pressure field and positions. Each step's solutions
+// differ by ~1e-9 relative (the tolerance); measured at t = 0.1 s: 1e-10 rho g H and 5e-10 d0.
+// The bound, 1e-7 rho g H and 1e-7 d0, leaves room for growth over the 140 steps and is still far
+// below the discretisation error (2.5% of rho g H in still water at a/20), so it fails on a solver
+// that stops early or solves another system. Before the impact, so no splash amplifies round-off.
+TEST(DamBreak, SolversGiveTheSameFlow) {
+    const std::vector<std::string> base = {"d0=0.01", "time.end=0.1"};
+    auto run = [&](const std::string& solver) {
+        std::vector<std::string> o = base;
+        o.push_back("solver.type=" + solver);
+        test::Run2 r("dam_break.json", o);
+        r.run_to(0.1);
+        return r;
+    };
+    const test::Run2 ref = run("jacobi-pcg");
+    const double rho_g_H = 1000.0 * 9.81 * 0.4;
+    for (const std::string solver : {"amg-pcg", "cholmod"}) {
+        const test::Run2 r = run(solver);
+        ASSERT_EQ(r.s.particles.size(), ref.s.particles.size());
+        double dp = 0, dx = 0;
+        for (std::size_t i = 0; i < r.s.particles.size(); ++i) {
+            if (r.s.particles.kind[i] != Kind::Fluid) continue;
+            dp = std::max(dp, std::abs(r.s.particles.p[i] - ref.s.particles.p[i]));
+            dx = std::max(dx, (r.s.particles.x[i] - ref.s.particles.x[i]).norm());
+        }
+        std::cout << solver << " vs jacobi-pcg at t = 0.1 s: max |dp| = " << dp / rho_g_H
+                  << " rho g H, max |dx| = " << dx / r.prm.d0 << " d0\n";
+        EXPECT_LE(dp, 1e-7 * rho_g_H) << solver;
+        EXPECT_LE(dx, 1e-7 * r.prm.d0) << solver;
+    }
+}
+
+}  // namespace
+}  // namespace isph
