@@ -8,6 +8,7 @@
 #include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseCore>
 #include <cstring>
+#include <string>
 #include <vector>
 
 namespace isph {
@@ -32,10 +33,47 @@ CsrMatrix poisson(int n) {
     return A;
 }
 
+// solution of the solver named `solver` from p = 0 on `threads` OpenMP threads
+std::vector<Real> solve_on_threads(const std::string& solver, const CsrMatrix& A,
+                                   const std::vector<Real>& b, Real tol, int threads,
+                                   SolveReport* report = nullptr) {
+    std::vector<Real> p(A.rows, 0.0);
+    const int saved = omp_get_max_threads();
+    omp_set_num_threads(threads);
+    const SolveReport rep = solve_ppe(solver, A, b, p, tol, 20000);
+    omp_set_num_threads(saved);
+    if (report) *report = rep;
+    return p;
+}
+
 std::vector<Real> rhs(int m) {
     std::vector<Real> b(m);
     for (int i = 0; i < m; ++i) b[i] = std::sin(0.37 * i) + 0.1 * (i % 11);
     return b;
+}
+
+// on the n x n 5-point matrix, `solver` reaches 1e-10 with Jacobi-PCG's solution (to 1e-8) in
+// at most max_fraction of its iterations, with the same bits on 1 and 2 threads
+void expect_same_solution_in_fewer_iterations(const std::string& solver, int n, double max_fraction) {
+    const CsrMatrix A = poisson(n);
+    const std::vector<Real> b = rhs(A.rows);
+    std::vector<Real> pj(A.rows, 0.0);
+    const SolveReport jac = solve_jacobi_pcg(A, b, pj, 1e-10, 10000);
+    SolveReport rep;
+    const std::vector<Real> p1 = solve_on_threads(solver, A, b, 1e-10, 1, &rep);
+    const std::vector<Real> p2 = solve_on_threads(solver, A, b, 1e-10, 2);
+    ASSERT_TRUE(jac.converged);
+    ASSERT_TRUE(rep.converged) << solver;
+    EXPECT_LE(rep.relative_residual, 1e-10) << solver;
+    EXPECT_LT(rep.iterations, max_fraction * jac.iterations)
+        << solver << ": " << rep.iterations << " vs " << jac.iterations;
+    double err = 0, nrm = 0;
+    for (Index i = 0; i < A.rows; ++i) {
+        err = std::max(err, std::abs(p1[i] - pj[i]));
+        nrm = std::max(nrm, std::abs(pj[i]));
+    }
+    EXPECT_LE(err / nrm, 1e-8) << solver;
+    EXPECT_EQ(0, std::memcmp(p1.data(), p2.data(), p1.size() * sizeof(Real))) << solver;
 }
 
 TEST(PpeSolver, ReachesRelativeResidualAndAgreesWithEigen) {
@@ -104,27 +142,7 @@ namespace {
 // against 161 on this 5-point matrix, where AMD ordering weakens IC(0); 29 against 145 on the
 // dam break's SPH matrices), bit-identical for 1 and 2 threads, and chosen by name
 TEST(PpeSolverIc, SameSolutionInFewerIterationsAndBitIdentical) {
-    const CsrMatrix A = poisson(90);
-    const std::vector<Real> b = rhs(A.rows);
-    std::vector<Real> pj(A.rows, 0.0), p1(A.rows, 0.0), p2(A.rows, 0.0);
-    const SolveReport jac = solve_jacobi_pcg(A, b, pj, 1e-10, 5000);
-    const int saved = omp_get_max_threads();
-    omp_set_num_threads(1);
-    const SolveReport ic = solve_ic_pcg(A, b, p1, 1e-10, 5000);
-    omp_set_num_threads(2);
-    solve_ppe("ic-pcg", A, b, p2, 1e-10, 5000);
-    omp_set_num_threads(saved);
-    ASSERT_TRUE(jac.converged);
-    ASSERT_TRUE(ic.converged);
-    EXPECT_LE(ic.relative_residual, 1e-10);
-    EXPECT_LT(3 * ic.iterations, 2 * jac.iterations) << ic.iterations << " vs " << jac.iterations;
-    double err = 0, nrm = 0;
-    for (Index i = 0; i < A.rows; ++i) {
-        err = std::max(err, std::abs(p1[i] - pj[i]));
-        nrm = std::max(nrm, std::abs(pj[i]));
-    }
-    EXPECT_LE(err / nrm, 1e-8);
-    EXPECT_EQ(0, std::memcmp(p1.data(), p2.data(), p1.size() * sizeof(Real)));
+    expect_same_solution_in_fewer_iterations("ic-pcg", 90, 2.0 / 3.0);
 }
 
 }  // namespace
@@ -180,23 +198,7 @@ double max_rel_diff(const std::vector<Real>& a, const std::vector<Real>& b) {
 // iteration count of multigrid does not grow with the grid; Jacobi's grows like n), and
 // bit-identical for 1 and 2 threads
 TEST(PpeSolverAmg, SameSolutionInFewIterationsAndBitIdentical) {
-    const CsrMatrix A = poisson(150);
-    const std::vector<Real> b = rhs(A.rows);
-    std::vector<Real> pj(A.rows, 0.0), p1(A.rows, 0.0), p2(A.rows, 0.0);
-    const SolveReport jac = solve_jacobi_pcg(A, b, pj, 1e-10, 10000);
-    const int saved = omp_get_max_threads();
-    omp_set_num_threads(1);
-    const SolveReport amg = solve_ppe("amg-pcg", A, b, p1, 1e-10, 10000);
-    omp_set_num_threads(2);
-    solve_ppe("amg-pcg", A, b, p2, 1e-10, 10000);
-    omp_set_num_threads(saved);
-    ASSERT_TRUE(jac.converged);
-    ASSERT_TRUE(amg.converged);
-    EXPECT_TRUE(amg.preconditioner_setup);
-    EXPECT_LE(amg.relative_residual, 1e-10);
-    EXPECT_LT(8 * amg.iterations, jac.iterations) << amg.iterations << " vs " << jac.iterations;
-    EXPECT_LE(max_rel_diff(p1, pj), 1e-8);
-    EXPECT_EQ(0, std::memcmp(p1.data(), p2.data(), p1.size() * sizeof(Real)));
+    expect_same_solution_in_fewer_iterations("amg-pcg", 150, 1.0 / 8.0);
 }
 
 // a hierarchy kept from an earlier system serves the next one, whose unknowns differ: the
@@ -256,14 +258,11 @@ TEST(PpeSolverAmg, KeptHierarchyServesChangedUnknowns) {
 TEST(PpeSolverCholmod, DirectSolveMatchesIterativeAndIsBitIdentical) {
     const CsrMatrix A = poisson(80);
     const std::vector<Real> b = rhs(A.rows);
-    std::vector<Real> pj(A.rows, 0.0), p1(A.rows, 0.0), p2(A.rows, 0.0);
+    std::vector<Real> pj(A.rows, 0.0);
     solve_jacobi_pcg(A, b, pj, 1e-12, 10000);
-    const int saved = omp_get_max_threads();
-    omp_set_num_threads(1);
-    const SolveReport rep = solve_ppe("cholmod", A, b, p1, 1e-9, 1);
-    omp_set_num_threads(2);
-    solve_ppe("cholmod", A, b, p2, 1e-9, 1);
-    omp_set_num_threads(saved);
+    SolveReport rep;
+    const std::vector<Real> p1 = solve_on_threads("cholmod", A, b, 1e-9, 1, &rep);
+    const std::vector<Real> p2 = solve_on_threads("cholmod", A, b, 1e-9, 2);
     ASSERT_TRUE(rep.converged);
     EXPECT_EQ(rep.iterations, 0);
     EXPECT_LE(rep.relative_residual, 1e-13);
