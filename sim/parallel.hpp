@@ -18,12 +18,24 @@ void for_each_index(Index n, F&& f) {
     for (Index i = 0; i < n; ++i) f(i);
 }
 
-/// sum_{i<n} f(i), with a fixed summation order independent of the thread count.
+/// Below this many elements a loop of a few flops an element (CG's vector updates and dot
+/// products) runs on one thread: waking the team costs more than the loop.
+inline constexpr Index kLightParallelMin = 32768;
+
+/// for_each_index for loops of a few flops an element.
 template <class F>
-Real fixed_order_sum(Index n, F&& f) {
+void for_each_index_light(Index n, F&& f) {
+#pragma omp parallel for schedule(static) if (n >= kLightParallelMin)
+    for (Index i = 0; i < n; ++i) f(i);
+}
+
+/// sum_{i<n} f(i), with a fixed summation order independent of the thread count (and of whether
+/// the blocks run in parallel: `light` keeps short sums on one thread, same bits).
+template <class F>
+Real fixed_order_sum(Index n, F&& f, bool light = false) {
     const Index nb = (n + kReductionBlock - 1) / kReductionBlock;
     std::vector<Real> part(static_cast<std::size_t>(nb), 0.0);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (!light || n >= kLightParallelMin)
     for (Index b = 0; b < nb; ++b) {
         Real s = 0.0;
         const Index e = std::min<Index>(n, (b + 1) * kReductionBlock);

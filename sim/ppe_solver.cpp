@@ -12,7 +12,7 @@ namespace isph {
 
 namespace {
 Real dot(std::span<const Real> a, std::span<const Real> b) {
-    return fixed_order_sum(static_cast<Index>(a.size()), [&](Index i) { return a[i] * b[i]; });
+    return fixed_order_sum(static_cast<Index>(a.size()), [&](Index i) { return a[i] * b[i]; }, true);
 }
 
 using SpMat = Eigen::SparseMatrix<Real, Eigen::ColMajor, int>;
@@ -64,9 +64,9 @@ SolveReport pcg(const CsrMatrix& A, std::span<const Real> b, std::span<Real> p, 
     int it = 0;
     for (int restart = 0; restart < 4; ++restart) {
         A.multiply(p, q);
-        for_each_index(n, [&](Index i) { r[i] = b[i] - q[i]; });
+        for_each_index_light(n, [&](Index i) { r[i] = b[i] - q[i]; });
         precondition(r, z);
-        for_each_index(n, [&](Index i) { d[i] = z[i]; });
+        for_each_index_light(n, [&](Index i) { d[i] = z[i]; });
         Real rnorm = std::sqrt(dot(r, r));
         if (rnorm <= target || it >= max_iterations) break;
         Real rz = dot(r, z);
@@ -76,7 +76,7 @@ SolveReport pcg(const CsrMatrix& A, std::span<const Real> b, std::span<Real> p, 
             const Real dq = dot(d, q);
             if (!(dq > 0)) { breakdown = true; break; }  // not positive definite
             const Real a = rz / dq;
-            for_each_index(n, [&](Index i) {
+            for_each_index_light(n, [&](Index i) {
                 p[i] += a * d[i];
                 r[i] -= a * q[i];
             });
@@ -84,7 +84,7 @@ SolveReport pcg(const CsrMatrix& A, std::span<const Real> b, std::span<Real> p, 
             const Real rz_new = dot(r, z);
             const Real beta = rz_new / rz;
             rz = rz_new;
-            for_each_index(n, [&](Index i) { d[i] = z[i] + beta * d[i]; });
+            for_each_index_light(n, [&](Index i) { d[i] = z[i] + beta * d[i]; });
             rnorm = std::sqrt(dot(r, r));
             ++it;
         }
@@ -117,7 +117,7 @@ SolveReport solve_jacobi_pcg(const CsrMatrix& A, std::span<const Real> b, std::s
     const std::vector<Real> inv_diag = inverse_diagonal(A);
     return pcg(A, b, p, tolerance, max_iterations, bnorm,
                [&](const std::vector<Real>& r, std::vector<Real>& z) {
-                   for_each_index(n, [&](Index i) { z[i] = inv_diag[i] * r[i]; });
+                   for_each_index_light(n, [&](Index i) { z[i] = inv_diag[i] * r[i]; });
                });
 }
 
@@ -192,11 +192,11 @@ SolveReport solve_amg_pcg(const CsrMatrix& A, std::span<const Real> b, std::span
         out = pcg(A, b, p, tolerance, max_iterations, bnorm,
                   [&](const std::vector<Real>& r, std::vector<Real>& z) {
                       std::fill(r_old.begin(), r_old.end(), 0.0);
-                      for_each_index(n, [&](Index i) {
+                      for_each_index_light(n, [&](Index i) {
                           if (old_row[i] >= 0) r_old[old_row[i]] = r[i];
                       });
                       amg.apply(r_old, z_old);
-                      for_each_index(n, [&](Index i) {
+                      for_each_index_light(n, [&](Index i) {
                           z[i] = old_row[i] >= 0 ? z_old[old_row[i]] : inv_diag[i] * r[i];
                       });
                   });
