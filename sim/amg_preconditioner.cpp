@@ -5,7 +5,7 @@
 #include <HYPRE.h>
 #include <HYPRE_parcsr_ls.h>
 #include <HYPRE_utilities.h>
-#include <_hypre_parcsr_ls.h>
+#include <_hypre_parcsr_mv.h>
 
 #include <algorithm>
 #include <cmath>
@@ -90,7 +90,6 @@ struct AmgPreconditioner::Impl {
     HYPRE_ParCSRMatrix A = nullptr;
     HYPRE_ParVector r = nullptr, z = nullptr;
     HYPRE_Solver amg = nullptr;
-    int levels = 0;
 
     void release() {
         if (amg) HYPRE_BoomerAMGDestroy(amg);
@@ -99,7 +98,7 @@ struct AmgPreconditioner::Impl {
         if (ij_z) HYPRE_IJVectorDestroy(ij_z);
         amg = nullptr; ij_A = nullptr; ij_r = nullptr; ij_z = nullptr;
         A = nullptr; r = nullptr; z = nullptr;
-        n = 0; levels = 0;
+        n = 0;
     }
     HYPRE_IJVector make_vector() const {
         HYPRE_IJVector v = nullptr;
@@ -122,7 +121,6 @@ AmgPreconditioner::AmgPreconditioner(const AmgOptions& options) : impl_(std::mak
 AmgPreconditioner::~AmgPreconditioner() { impl_->release(); }
 
 Index AmgPreconditioner::rows() const { return impl_->n; }
-int AmgPreconditioner::levels() const { return impl_->levels; }
 
 void AmgPreconditioner::setup(const CsrMatrix& A_full) {
     ensure_mpi();
@@ -167,8 +165,6 @@ void AmgPreconditioner::setup(const CsrMatrix& A_full) {
     std::memset(Impl::data_of(m.r), 0, sizeof(double) * static_cast<std::size_t>(m.n));
     std::memset(Impl::data_of(m.z), 0, sizeof(double) * static_cast<std::size_t>(m.n));
     check(HYPRE_BoomerAMGSetup(m.amg, m.A, m.r, m.z), "BoomerAMG setup");
-    m.levels = static_cast<int>(
-        hypre_ParAMGDataNumLevels(reinterpret_cast<hypre_ParAMGData*>(m.amg)));
 }
 
 void AmgPreconditioner::apply(std::span<const Real> r, std::span<Real> z) {

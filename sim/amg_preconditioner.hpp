@@ -44,7 +44,6 @@ public:
     void apply(std::span<const Real> r, std::span<Real> z);
 
     Index rows() const;    // rows of the matrix of the last setup (0: none)
-    int levels() const;    // levels of the hierarchy
 
 private:
     struct Impl;

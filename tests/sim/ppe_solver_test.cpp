@@ -230,10 +230,8 @@ TEST(PpeSolverAmg, KeptHierarchyServesChangedUnknowns) {
     EXPECT_TRUE(first.preconditioner_setup);
 
     const std::vector<Real> b2 = rhs(A2.rows);
-    std::vector<Real> kept(A2.rows, 0.0), fresh(A2.rows, 0.0), ref(A2.rows, 0.0);
+    std::vector<Real> kept(A2.rows, 0.0), ref(A2.rows, 0.0);
     const SolveReport rk = solve_ppe(prm, A2, b2, kept, cache, RowIdentity{rows2, particles});
-    PpeSolverCache new_cache;
-    const SolveReport rf = solve_ppe(prm, A2, b2, fresh, new_cache, RowIdentity{rows2, particles});
     solve_jacobi_pcg(A2, b2, ref, 1e-11, 20000);
     ASSERT_TRUE(rk.converged);
     EXPECT_FALSE(rk.preconditioner_setup);
