@@ -30,6 +30,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale)
 find_package(PNG REQUIRED)
+find_package(ZLIB REQUIRED)  # CRC-32 of checkpoint files (zlib comes with libpng)
 find_package(Freetype REQUIRED)
 find_package(CLI11 CONFIG QUIET)
 # hypre (BoomerAMG, the amg-pcg PPE solver) is built on MPI: one rank here

@@ -18,6 +18,8 @@ class BodyTable {
     void sample(const Params<D>& prm, const SimState<D>& s);
     /// The CSV text so far, header first.
     const std::string& csv() const { return text_; }
+    /// The text so far, for a checkpoint, and back.
+    void restore(std::string text) { text_ = std::move(text); }
     /// Rewrites `path` with csv(), atomically. Throws render::OutputError.
     void write(const std::string& path) const;
 

@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <exception>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -61,14 +62,31 @@ int main(int argc, char** argv) {
         "Exit codes: 0 done, 2 bad input (scene, flags, output directory), 3 numerical failure, "
         "1 internal error.\nScene format: docs/scenes.md.");
 
-    std::string scene_path, out_dir;
-    double end_time = 0;
+    std::string scene_path, out_dir, resume_dir;
+    double end_time = 0, checkpoint_every = 0;
     int threads = 0;
     std::vector<std::string> overrides;
     bool no_video = false, quiet = false, print_hash = false, profile = false;
-    app.add_option("SCENE.json", scene_path, "Scene file (JSON)")->required()->type_name("FILE");
-    app.add_option("--out", out_dir, "Output directory (default: output/<scene-name>)")
-        ->type_name("DIR");
+    CLI::Option* scene_opt =
+        app.add_option("SCENE.json", scene_path,
+                       "Scene file (JSON); with --resume optional, and if given it must be the "
+                       "checkpointed run's scene (with the same --set values)")
+            ->type_name("FILE");
+    CLI::Option* out_opt =
+        app.add_option("--out", out_dir, "Output directory (default: output/<scene-name>)")
+            ->type_name("DIR");
+    CLI::Option* every_opt =
+        app.add_option("--checkpoint-every", checkpoint_every,
+                       "Write a checkpoint (DIR/checkpoint/state.isph, atomic, checksummed) at "
+                       "the first output time at or after every T seconds of simulated time")
+            ->type_name("T")
+            ->check(kPositiveSeconds);
+    CLI::Option* resume_opt =
+        app.add_option("--resume", resume_dir,
+                       "Continue the run whose output directory is DIR from its checkpoint; the "
+                       "result is bit-identical to an uninterrupted run")
+            ->type_name("DIR")
+            ->excludes(out_opt);
     CLI::Option* end_opt =
         app.add_option("--end-time", end_time,
                        "Simulate until T seconds instead of the scene's time.end")
@@ -96,16 +114,50 @@ int main(int argc, char** argv) {
     if (const std::optional<int> stop = isph::cli::parse(app, argc, argv, "isph-render", kExitBadInput))
         return *stop;
 
+    if (scene_opt->count() == 0 && resume_opt->count() == 0) {
+        std::cerr << "isph-render: SCENE.json is required (unless --resume DIR)\n"
+                  << "Run with --help for more information.\n";
+        return kExitBadInput;
+    }
+
     const std::string command = shell_line(argc, argv);
-    std::string resolved_out = out_dir;
+    std::string resolved_out = resume_opt->count() ? resume_dir : out_dir;
     try {
         isph::render::quiet_libav_logging();
-        const isph::SceneSpec spec = isph::load_scene(scene_path, overrides);
+        std::optional<isph::ResumePoint> resume;
+        std::optional<isph::SceneSpec> loaded;
+        if (resume_opt->count()) {
+            resume = isph::read_resume(resume_dir);
+            // the scene comes from the checkpoint; one given on the command line must be it
+            loaded = isph::parse_scene_text(resume->scene_json, resume->source, overrides);
+            if (scene_opt->count()) loaded = isph::load_scene(scene_path, overrides);
+            if (loaded->resolved_json != resume->scene_json || loaded->dimension != resume->dimension)
+                throw isph::InputError(
+                    resume->path, "",
+                    "checkpoint refused: it was written for another scene (" + resume->source +
+                        " with the --set values of that run); resume without SCENE.json and "
+                        "--set, or with the same ones");
+        } else {
+            loaded = isph::load_scene(scene_path, overrides);
+        }
+        const isph::SceneSpec& spec = *loaded;
         if (resolved_out.empty()) resolved_out = isph::default_out_dir(spec);
 
         isph::RunOptions opt;
         opt.out_dir = resolved_out;
         if (end_opt->count() > 0) opt.end_time = end_time;
+        if (resume) {
+            if (end_opt->count() == 0) opt.end_time = resume->end_time;
+            if (*opt.end_time < resume->time)
+                throw isph::InputError(resume->path, "",
+                                       "cannot resume to --end-time " + std::to_string(*opt.end_time) +
+                                           " s: the checkpoint is at t = " +
+                                           std::to_string(resume->time) + " s");
+            opt.checkpoint_every = every_opt->count() ? checkpoint_every : resume->checkpoint_every;
+            opt.resume = &*resume;
+        } else {
+            opt.checkpoint_every = checkpoint_every;
+        }
         opt.threads = threads;
         opt.no_video = no_video;
         opt.quiet = quiet;
@@ -129,10 +181,14 @@ int main(int argc, char** argv) {
         std::cerr << "isph-render: cannot write output: " << e.what() << "\n";
         return kExitBadInput;
     } catch (const isph::SimulationDiverged& e) {
+        const bool checkpointed = every_opt->count() > 0 || resume_opt->count() > 0;
         std::cerr << "isph-render: numerical failure at step " << e.step() << ", t = " << e.time()
                   << " s:\n  " << e.what() << "\n"
                   << "  The frames, video and particle files up to the last output time are in "
                   << resolved_out << "; run.json there has \"status\": \"diverged\".\n"
+                  << (checkpointed ? "  The state of the last output time is in its checkpoint/; "
+                                     "--resume " + resolved_out + " replays the failure from there.\n"
+                                   : std::string())
                   << "  Reproduce (the result is the same for any --threads) with:\n    " << command
                   << "\n";
         return kExitDiverged;

@@ -36,6 +36,32 @@ std::string ProbeTable::csv() const {
 
 void ProbeTable::write(const std::string& path) const { write_file_atomically(path, csv()); }
 
+void ProbeTable::save(ByteWriter& w) const {
+    w.value<std::uint64_t>(rows_.size());
+    for (const Row& row : rows_) {
+        w.value(row.time);
+        for (const std::optional<double>& v : row.values) {
+            w.value<std::uint8_t>(v.has_value());
+            w.value<double>(v.value_or(0.0));
+        }
+    }
+}
+
+void ProbeTable::restore(ByteReader& r) {
+    const auto n = r.value<std::uint64_t>("the probe table");
+    if (n > r.remaining()) throw CheckpointError("truncated in the probe table");
+    rows_.clear();
+    for (std::uint64_t k = 0; k < n; ++k) {
+        Row row{r.value<double>("the probe table"), {}};
+        for (std::size_t p = 0; p < probes_.size(); ++p) {
+            const bool has = r.value<std::uint8_t>("the probe table") != 0;
+            const double v = r.value<double>("the probe table");
+            row.values.push_back(has ? std::optional<double>(v) : std::nullopt);
+        }
+        rows_.push_back(std::move(row));
+    }
+}
+
 template std::optional<double> sample_probe<2>(const ProbeSpec&, const Params<2>&,
                                                const Particles<2>&);
 template std::optional<double> sample_probe<3>(const ProbeSpec&, const Params<3>&,

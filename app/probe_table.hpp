@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/checkpoint.hpp"
 #include "sim/params.hpp"
 #include "sim/particles.hpp"
 #include "sim/scene/scene_spec.hpp"
@@ -39,6 +40,9 @@ class ProbeTable {
     void write(const std::string& path) const;
 
     bool empty() const { return probes_.empty(); }
+    /// The rows as a checkpoint record, and back (the probes themselves come from the scene).
+    void save(ByteWriter& w) const;
+    void restore(ByteReader& r);
     std::size_t rows() const { return rows_.size(); }
 
    private:

@@ -19,6 +19,7 @@
 
 #include "app/atomic_write.hpp"
 #include "app/body_table.hpp"
+#include "app/checkpoint_file.hpp"
 #include "app/probe_table.hpp"
 #include "app/progress_bar.hpp"
 #include "app/vtk_writer.hpp"
@@ -29,11 +30,13 @@
 #include "render/output_error.hpp"
 #include "render/png_writer.hpp"
 #include "render/video_writer.hpp"
+#include "sim/checkpoint.hpp"
 #include "sim/diagnostics.hpp"
 #include "sim/isph_step.hpp"
 #include "sim/neighbour_grid.hpp"
 #include "sim/rigid_body.hpp"
 #include "sim/scene/scene_builder.hpp"
+#include "sim/scene/scene_loader.hpp"
 #include "sim/sph_operators.hpp"
 
 namespace isph {
@@ -87,6 +90,12 @@ struct OutputLayout {
     std::string video_file(const std::string& name) const {
         return (root / (name + ".mp4")).string();
     }
+    fs::path checkpoint_dir() const { return root / "checkpoint"; }
+    std::string checkpoint_file() const { return (checkpoint_dir() / "state.isph").string(); }
+    fs::path checkpoint_frames_dir() const { return checkpoint_dir() / "frames"; }
+    std::string checkpoint_frame(int k) const {
+        return (checkpoint_frames_dir() / numbered("frame_", k, ".png")).string();
+    }
 
     static std::string numbered(const char* stem, int k, const char* ext) {
         char buf[64];
@@ -115,6 +124,17 @@ void remove_numbered(const fs::path& dir, const std::regex& pattern) {
     }
 }
 
+// removes the numbered files of an earlier run from output `first` on
+void remove_numbered_from(const fs::path& dir, const std::regex& pattern, int first) {
+    std::error_code ec;
+    for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+        const std::string name = it->path().filename().string();
+        std::smatch m;
+        if (std::regex_match(name, m, pattern) && std::stoll(m[1].str()) >= first)
+            fs::remove(it->path(), ec);
+    }
+}
+
 // creates out_dir and its subfolders, checks that files can be created in it, and clears
 // the outputs of an earlier run; throws OutputError
 void prepare_output(const OutputLayout& out, const std::string& scene_name) {
@@ -134,7 +154,31 @@ void prepare_output(const OutputLayout& out, const std::string& scene_name) {
         remove_numbered(out.frames_dir(), std::regex(R"(frame_\d{5,}\.png)"));
     if (fs::is_directory(out.particles_dir(), ec))
         remove_numbered(out.particles_dir(), std::regex(R"(particles_(\d{5,}|diverged)\.vtp)"));
+    // an earlier run's checkpoint must not be resumed into this run's outputs
+    fs::remove(out.checkpoint_file(), ec);
+    if (fs::is_directory(out.checkpoint_frames_dir(), ec))
+        remove_numbered(out.checkpoint_frames_dir(), std::regex(R"(frame_\d{5,}\.png)"));
 }
+
+// a resumed run keeps outputs 0 .. first-1 and clears what the interrupted run wrote after them
+void prepare_resumed_output(const OutputLayout& out, const std::string& scene_name, int first) {
+    make_dir(out.root);
+    std::error_code ec;
+    for (const std::string& f : {out.run_json(), out.video_file(scene_name)}) fs::remove(f, ec);
+    if (out.frames) make_dir(out.frames_dir());
+    if (out.particles) make_dir(out.particles_dir());
+    if (fs::is_directory(out.frames_dir(), ec))
+        remove_numbered_from(out.frames_dir(), std::regex(R"(frame_(\d{5,})\.png)"), first);
+    if (fs::is_directory(out.checkpoint_frames_dir(), ec))
+        remove_numbered_from(out.checkpoint_frames_dir(), std::regex(R"(frame_(\d{5,})\.png)"),
+                             first);
+    if (fs::is_directory(out.particles_dir(), ec)) {
+        remove_numbered_from(out.particles_dir(), std::regex(R"(particles_(\d{5,})\.vtp)"), first);
+        fs::remove(out.particles_dir() / "particles_diverged.vtp", ec);
+    }
+}
+
+constexpr const char* kRecordTag = "isph-run";
 
 // wall time of the output stages [s]
 struct OutputTimes {
@@ -166,6 +210,25 @@ struct StepStats {
         dt_max = std::max(dt_max, static_cast<double>(r.dt));
         last_iterations = r.ppe.iterations;
     }
+    // field by field: the struct's padding bytes would make equal checkpoints differ
+    void save(ByteWriter& w) const {
+        w.value(solves); w.value(iterations_sum); w.value(iterations_max); w.value(residual_max);
+        w.value(closest_min); w.value(dt_min); w.value(dt_max); w.value(last_iterations);
+        w.value(pushed_out); w.value(setups);
+    }
+    void restore(ByteReader& r) {
+        const char* what = "the step statistics";
+        solves = r.value<long long>(what);
+        iterations_sum = r.value<long long>(what);
+        iterations_max = r.value<int>(what);
+        residual_max = r.value<double>(what);
+        closest_min = r.value<double>(what);
+        dt_min = r.value<double>(what);
+        dt_max = r.value<double>(what);
+        last_iterations = r.value<int>(what);
+        pushed_out = r.value<long long>(what);
+        setups = r.value<long long>(what);
+    }
 };
 
 nlohmann::json finite_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nullptr; }
@@ -191,11 +254,14 @@ class Driver {
         out_.particles = spec.output.particles || spec.figure.present;
         out_.probes = !spec.probes.empty();
         render_ = out_.frames || out_.video || opt.want_hash;
+        checkpointing_ = opt.checkpoint_every > 0;
+        next_checkpoint_ = opt.checkpoint_every;
+        ws_.solver_cache.keep_setup_matrix = checkpointing_;
     }
 
     RunSummary run() {
         const Clock::time_point start = Clock::now();
-        prepare_output(out_, spec_.name);
+        if (!opt_.resume) prepare_output(out_, spec_.name);
         if (render_) {
             settings_ = render::frame_settings(spec_);
             renderer_ = std::make_unique<render::GlRenderer>(settings_.width, settings_.height);
@@ -208,9 +274,14 @@ class Driver {
                                                            // "medium" for plots (measured)
                                                            "faster");
         initialise<D>(prm_, state_, ws_);
+        // outputs 0 .. first are written (a resumed run: by the run it continues)
+        const std::size_t first = opt_.resume ? restore(*opt_.resume) : 0;
         try {
-            write_outputs(0);
-            for (std::size_t k = 0; k < times_.size(); ++k) {
+            if (!opt_.resume) {
+                write_outputs(0);
+                if (checkpointing_) last_record_ = record();
+            }
+            for (std::size_t k = first; k < times_.size(); ++k) {
                 // advance() lands exactly on the output time
                 while (state_.time < times_[k]) {
                     const StepReport r = advance<D>(prm_, state_, ws_, times_[k]);
@@ -219,6 +290,7 @@ class Driver {
                     progress_.update(state_.time, state_.step, frames_ - 1, r.ppe.iterations);
                 }
                 write_outputs(static_cast<int>(k) + 1);
+                if (checkpointing_) checkpoint();
             }
         } catch (const SimulationDiverged& e) {
             progress_.finish();
@@ -234,11 +306,149 @@ class Driver {
         }
         wall_ = seconds_since(start);
         write_run_json("done", "", nlohmann::json::object());
-        return RunSummary{out_.root.string(), state_.step, frames_, state_.time,
-                          wall_,              final_hash_, profile_table()};
+        return RunSummary{out_.root.string(), state_.step,         frames_,
+                          state_.time,        wall_,               final_hash_,
+                          state_hash<D>(state_), profile_table()};
     }
 
    private:
+    // ---- checkpoints -----------------------------------------------------------------------
+
+    // everything a resumed run needs that the scene does not give: the driver's tables so far,
+    // the state, and the solver's kept hierarchy (its matrix)
+    std::string record() const {
+        ByteWriter w;
+        w.string(kRecordTag);
+        w.string(spec_.source);
+        w.string(spec_.resolved_json);
+        w.value<double>(t_end_);
+        w.value<double>(opt_.checkpoint_every);
+        w.value<double>(state_.time);
+        w.value<long long>(state_.step);
+        w.value<std::int32_t>(frames_);
+        w.value<double>(next_checkpoint_);
+        w.value<std::uint8_t>(range_.has_value());
+        w.value<double>(range_ ? range_->vmin : 0.0);
+        w.value<double>(range_ ? range_->vmax : 0.0);
+        w.value<std::uint8_t>(range_ ? range_->fallback : false);
+        w.value<std::uint64_t>(pvd_.size());
+        for (const PvdEntry& e : pvd_) {
+            w.value<double>(e.time);
+            w.string(e.file);
+        }
+        probes_.save(w);
+        w.string(bodies_.csv());
+        w.value<std::uint64_t>(frame_hashes_.size());
+        for (const std::string& h : frame_hashes_) w.string(h);
+        stats_.save(w);
+        write_state<D>(w, state_);
+        write_solver_cache(w, ws_.solver_cache);
+        return w.take();
+    }
+
+    // after output k: keep its record (the checkpoint of a failure), and write it out when a
+    // multiple of checkpoint_every has been reached
+    void checkpoint() {
+        last_record_ = record();
+        const double eps = 1e-9 * spec_.time.output_interval;
+        if (state_.time < next_checkpoint_ - eps) return;
+        make_dir(out_.checkpoint_dir());
+        write_checkpoint_file(out_.checkpoint_file(), D, last_record_);
+        while (next_checkpoint_ <= state_.time + eps) next_checkpoint_ += opt_.checkpoint_every;
+        last_checkpoint_time_ = state_.time;
+    }
+
+    // reads the record of `rp` back (the scene part was checked by the caller); returns the
+    // index of the first output time still to run
+    std::size_t restore(const ResumePoint& rp) {
+        auto refuse = [&](const std::string& why) -> std::size_t {
+            throw InputError(rp.path, "", "checkpoint refused: " + why);
+        };
+        try {
+            ByteReader r(rp.payload);
+            (void)r.string("the header");  // tag, source, scene, end, interval: read_resume()
+            (void)r.string("the header");
+            (void)r.string("the header");
+            (void)r.value<double>("the header");
+            const double every = r.value<double>("the header");
+            (void)r.value<double>("the header");
+            (void)r.value<long long>("the header");
+            frames_ = r.value<std::int32_t>("the output count");
+            const double next = r.value<double>("the checkpoint time");
+            next_checkpoint_ = every == opt_.checkpoint_every ? next : rp.time + opt_.checkpoint_every;
+            const bool has_range = r.value<std::uint8_t>("the colour range") != 0;
+            render::PressureRange range;
+            range.vmin = r.value<double>("the colour range");
+            range.vmax = r.value<double>("the colour range");
+            range.fallback = r.value<std::uint8_t>("the colour range") != 0;
+            if (has_range) range_ = range;
+            const auto n_pvd = r.value<std::uint64_t>("the particle file list");
+            if (n_pvd > r.remaining()) throw CheckpointError("truncated in the particle file list");
+            for (std::uint64_t i = 0; i < n_pvd; ++i) {
+                const double t = r.value<double>("the particle file list");
+                pvd_.push_back({t, r.string("the particle file list")});
+            }
+            probes_.restore(r);
+            bodies_.restore(r.string("the body table"));
+            const auto n_hash = r.value<std::uint64_t>("the frame hashes");
+            if (n_hash > r.remaining()) throw CheckpointError("truncated in the frame hashes");
+            for (std::uint64_t i = 0; i < n_hash; ++i) frame_hashes_.push_back(r.string("the frame hashes"));
+            stats_.restore(r);
+            read_state<D>(r, state_);
+            read_solver_cache(r, ws_.solver_cache, prm_.ppe.amg);
+            if (r.remaining() != 0) throw CheckpointError("trailing bytes after the record");
+        } catch (const CheckpointError& e) {
+            return refuse(e.what());
+        }
+        // the checkpoint's time must be output frames_-1 of this run
+        const double t_last = frames_ <= 1 ? 0.0 : frames_ - 2 < static_cast<int>(times_.size())
+                                                       ? times_[static_cast<std::size_t>(frames_ - 2)]
+                                                       : -1.0;
+        if (frames_ < 1 || state_.time != t_last) {
+            std::ostringstream o;
+            o << "its time t = " << state_.time << " s is not output " << frames_ - 1
+              << " of this run (end " << t_end_ << " s, output interval "
+              << spec_.time.output_interval << " s)";
+            return refuse(o.str());
+        }
+        prepare_resumed_output(out_, spec_.name, frames_);
+        if (!frame_hashes_.empty()) final_hash_ = frame_hashes_.back();
+        if (out_.particles && !pvd_.empty()) write_pvd(out_.pvd(), pvd_);
+        if (video_) rebuild_video(rp);
+        resumed_time_ = state_.time;
+        resumed_step_ = state_.step;
+        last_record_ = rp.payload;
+        return static_cast<std::size_t>(frames_ - 1);
+    }
+
+    // the video of a resumed run: the frames before the checkpoint again, from their PNG files
+    // (checked against the hashes the checkpoint kept), then the new ones
+    void rebuild_video(const ResumePoint& rp) {
+        if (static_cast<int>(frame_hashes_.size()) != frames_)
+            throw InputError(rp.path, "",
+                             "cannot rebuild the video: the checkpointed run rendered no frames "
+                             "(resume with --no-video)");
+        for (int j = 0; j < frames_; ++j) {
+            const std::string png = out_.frames ? out_.frame(j) : out_.checkpoint_frame(j);
+            std::error_code ec;
+            if (!fs::exists(png, ec))
+                throw InputError(png, "",
+                                 "cannot rebuild the video of the resumed run: frame missing "
+                                 "(resume with --no-video to go on without the video)");
+            render::Image image;
+            try {
+                image = render::read_png(png);
+            } catch (const std::exception& e) {
+                throw InputError(png, "", std::string("cannot rebuild the video: ") + e.what());
+            }
+            if (render::image_hash(image) != frame_hashes_[static_cast<std::size_t>(j)])
+                throw InputError(png, "",
+                                 "cannot rebuild the video: this frame differs from the one the "
+                                 "checkpointed run wrote");
+            video_->push(image);
+        }
+    }
+
     // the stages of the run with their wall time and share (isph-render --profile)
     std::string profile_table() const {
         const StageTimes& st = step_times_;
@@ -298,10 +508,17 @@ class Driver {
                 render::build_frame<D>(settings_, state_, *range_, body_outlines(), density);
             const render::Image image = renderer_->draw(frame);
             final_hash_ = render::image_hash(image);
+            frame_hashes_.push_back(final_hash_);
             out_times_.render += seconds_since(t0);
-            if (out_.frames) {
+            if (out_.frames || (video_ && checkpointing_)) {
                 t0 = Clock::now();
-                render::write_png(image, out_.frame(k));
+                if (out_.frames) {
+                    render::write_png(image, out_.frame(k));
+                } else {
+                    // what a resumed run rebuilds its video from
+                    make_dir(out_.checkpoint_frames_dir());
+                    render::write_png(image, out_.checkpoint_frame(k));
+                }
                 out_times_.png += seconds_since(t0);
             }
             if (video_) {
@@ -368,6 +585,17 @@ class Driver {
     // the divergence, so they are recorded instead of thrown)
     nlohmann::json finish_after_failure() {
         nlohmann::json extra = nlohmann::json::object();
+        if (checkpointing_ && !last_record_.empty()) {
+            // the last output's state, the closest good state to the failure
+            try {
+                make_dir(out_.checkpoint_dir());
+                write_checkpoint_file(out_.checkpoint_file(), D, last_record_);
+                extra["checkpoint"] = {{"file", "checkpoint/state.isph"},
+                                       {"time", frames_ <= 1 ? 0.0 : times_[frames_ - 2]}};
+            } catch (const std::exception& e) {
+                extra["checkpoint_error"] = e.what();
+            }
+        }
         if (video_) {
             try {
                 video_->close();
@@ -448,6 +676,13 @@ class Driver {
                    {"max", stats_.solves > 0 ? json(stats_.dt_max) : json(nullptr)}};
         j["closest_pair_min_over_d0"] = finite_or_null(stats_.closest_min / prm_.d0);
         j["final_image_hash"] = final_hash_.empty() ? json(nullptr) : json(final_hash_);
+        j["final_state_hash"] = state_hash<D>(state_);
+        if (checkpointing_)
+            j["checkpoints"] = {{"every", opt_.checkpoint_every},
+                                {"file", "checkpoint/state.isph"},
+                                {"last_time", finite_or_null(last_checkpoint_time_)}};
+        if (opt_.resume)
+            j["resumed_from"] = {{"time", resumed_time_}, {"step", resumed_step_}};
         j["renderer"] = renderer_ ? json(renderer_->renderer_string()) : json(nullptr);
         if (range_) j["pressure_range"] = {range_->vmin, range_->vmax};
         j["color_range"] = range_ ? json{range_->vmin, range_->vmax} : json(nullptr);
@@ -505,9 +740,48 @@ class Driver {
     int frames_ = 0;
     double wall_ = 0;
     std::string final_hash_;
+    std::vector<std::string> frame_hashes_;  // image_hash() of every output's frame
+    bool checkpointing_ = false;
+    double next_checkpoint_ = 0;  // simulated time of the next checkpoint [s]
+    double last_checkpoint_time_ = std::numeric_limits<double>::quiet_NaN();
+    std::string last_record_;     // record() of the last output (checkpointing)
+    double resumed_time_ = 0;
+    long long resumed_step_ = 0;
 };
 
 }  // namespace
+
+std::string checkpoint_path(const std::string& out_dir) {
+    return (fs::path(out_dir) / "checkpoint" / "state.isph").string();
+}
+
+ResumePoint read_resume(const std::string& out_dir) {
+    ResumePoint rp;
+    rp.path = checkpoint_path(out_dir);
+    std::error_code ec;
+    if (!fs::is_directory(out_dir, ec))
+        throw InputError(out_dir, "", "cannot resume: no such output directory");
+    if (!fs::exists(rp.path, ec))
+        throw InputError(rp.path, "",
+                         "cannot resume: no checkpoint (the run needs --checkpoint-every T to "
+                         "write one)");
+    CheckpointFile file = read_checkpoint_file(rp.path);
+    rp.dimension = file.dimension;
+    rp.payload = std::move(file.payload);
+    try {
+        ByteReader r(rp.payload);
+        if (r.string("the header") != kRecordTag) throw CheckpointError("not a run record");
+        rp.source = r.string("the header");
+        rp.scene_json = r.string("the header");
+        rp.end_time = r.value<double>("the header");
+        rp.checkpoint_every = r.value<double>("the header");
+        rp.time = r.value<double>("the header");
+        rp.step = r.value<long long>("the header");
+    } catch (const CheckpointError& e) {
+        throw InputError(rp.path, "", std::string("checkpoint refused: ") + e.what());
+    }
+    return rp;
+}
 
 RunSummary run(const SceneSpec& spec, const RunOptions& options) {
     // results do not depend on the thread count (fixed-order reductions), only the speed does

@@ -10,6 +10,9 @@
 //   particles/particles_NNNNN.vtp   output.particles, with particles.pvd next to particles/
 //   probes.csv                      if the scene has probes
 //   run.json                        always; "status": "done" or "diverged"
+//   checkpoint/state.isph           --checkpoint-every: the latest checkpoint (app/checkpoint_file.hpp)
+//   checkpoint/frames/              --checkpoint-every with video but no PNG frames: the frames
+//                                   the video of a resumed run is rebuilt from
 // NNNNN is the output index (frame 0 is t = 0). Files of these names left by an earlier run in
 // the same directory are removed first, so the directory always describes one run.
 #include <optional>
@@ -20,6 +23,8 @@
 
 namespace isph {
 
+struct ResumePoint;
+
 struct RunOptions {
     std::string out_dir;             // empty: default_out_dir(spec)
     std::optional<double> end_time;  // replaces time.end [s] (> 0)
@@ -28,7 +33,31 @@ struct RunOptions {
     bool quiet = false;              // no progress bar
     bool want_hash = false;          // render frames even if neither PNG nor MP4 is written
     std::string command_line;        // recorded in run.json, for reproducing the run
+    double checkpoint_every = 0;     // [s] of simulated time between checkpoints; 0: none.
+                                     // Checkpoints are taken at output times: the first output
+                                     // at or after each multiple of it
+    const ResumePoint* resume = nullptr;  // continue from this checkpoint (read_resume)
 };
+
+/// A checkpoint read for --resume: the scene it was written for and the run's record.
+struct ResumePoint {
+    std::string path;          // the checkpoint file
+    int dimension = 0;
+    std::string source;        // the scene file of the original run (for messages and names)
+    std::string scene_json;    // SceneSpec::resolved_json of that run
+    double end_time = 0;       // that run's end [s]
+    double checkpoint_every = 0;
+    double time = 0;           // simulated time of the checkpoint [s]
+    long long step = 0;
+    std::string payload;       // the whole record (read again by run())
+};
+
+/// "<out_dir>/checkpoint/state.isph".
+std::string checkpoint_path(const std::string& out_dir);
+
+/// Reads and verifies the checkpoint of the run whose output directory is `out_dir`. Throws
+/// InputError naming the file and what is wrong with it.
+ResumePoint read_resume(const std::string& out_dir);
 
 struct RunSummary {
     std::string out_dir;
@@ -37,6 +66,7 @@ struct RunSummary {
     double simulated_time = 0;     // [s]
     double wall_time = 0;          // [s]
     std::string final_image_hash;  // image_hash() of the last frame; empty if none rendered
+    std::string final_state_hash;  // state_hash() of the final state (sim/checkpoint.hpp)
     std::string profile;           // the stage table (--profile), as in run.json's wall_time
 };
 
@@ -47,9 +77,13 @@ std::string default_out_dir(const SceneSpec& spec);
 /// that is not a multiple of the interval still gets its output).
 std::vector<double> output_times(double end, double interval);
 
-/// Runs the scene. Throws render::OutputError if out_dir cannot be created or written, and
-/// rethrows SimulationDiverged after finishing the video with the frames so far and writing
-/// run.json with "status": "diverged".
+/// Runs the scene, or continues it from options.resume (then `spec` must be the checkpoint's
+/// scene and out_dir its directory: the outputs before the checkpoint are kept, the video is
+/// rebuilt from their frames, and the result is bit-identical to an uninterrupted run). Throws
+/// render::OutputError if out_dir cannot be created or written, InputError if a resumed run's
+/// files do not fit its checkpoint, and rethrows SimulationDiverged after finishing the video
+/// with the frames so far, writing run.json with "status": "diverged" and, when checkpointing,
+/// a checkpoint of the last output's state.
 RunSummary run(const SceneSpec& spec, const RunOptions& options);
 
 }  // namespace isph

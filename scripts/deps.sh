@@ -4,7 +4,7 @@ set -euo pipefail
 pkgs=(build-essential cmake pkg-config git
       libeigen3-dev libsuitesparse-dev libhypre-dev
       libosmesa6-dev libgl-dev
-      libpng-dev libfreetype-dev fonts-dejavu-core
+      libpng-dev zlib1g-dev libfreetype-dev fonts-dejavu-core
       libavcodec-dev libavformat-dev libavutil-dev libswscale-dev ffmpeg
       libgtest-dev nlohmann-json3-dev libcli11-dev
       python3 python3-matplotlib python3-numpy)

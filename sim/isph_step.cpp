@@ -175,7 +175,26 @@ StepReport advance(const Params<D>& prm, SimState<D>& s, StepWorkspace<D>& ws, R
     const Real a_max = parallel_max(n, 0.0, [&](Index i) {
         return pa.kind[i] == Kind::Fluid ? s.grad_p[i].norm() / pa.rho_ref[i] : 0.0;
     });
-    const Real dt = land_on(s.time, stable_dt(prm, max_speed(pa), a_max), t_next);
+    const Real u_top = max_speed(pa);
+    const Real dt_stable = stable_dt(prm, u_top, a_max);
+    if (dt_stable < prm.dt_floor) {
+        // a blow-up in progress: say which limit collapsed and where
+        const DtLimits l = dt_limits(prm, u_top, a_max);
+        Index fastest = 0;
+        for (Index i = 0; i < n; ++i)
+            if (pa.kind[i] != Kind::Wall && pa.u[i].norm() == u_top) { fastest = i; break; }
+        std::ostringstream o;
+        o << "time step collapsed at step " << s.step << ", t = " << s.time << " s: stable dt "
+          << dt_stable << " s < time.dt_floor " << prm.dt_floor << " s (limits: CFL " << l.cfl
+          << " s at max |u| = " << u_top << " m/s, particle " << fastest << " at ("
+          << pa.x[fastest][0] << ", " << pa.x[fastest][1] << (D == 3 ? ", " : "")
+          << (D == 3 ? std::to_string(pa.x[fastest][D - 1]) : std::string()) << ") m; force "
+          << l.force << " s at max |grad P / rho| = " << a_max << " m/s^2)";
+        throw SimulationDiverged(o.str(), s.step, s.time);
+    }
+    // time.dt: a fixed step replaces the adaptive one (no limit checked: too long a step blows
+    // up, and the run stops with the diagnosis)
+    const Real dt = land_on(s.time, prm.dt_fixed > 0 ? prm.dt_fixed : dt_stable, t_next);
     rep.dt = dt;
 
     // 4. predictor, eq. (2.15): u* = u^n + dt (nu lap u + g); walls keep their velocity; body

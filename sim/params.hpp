@@ -74,6 +74,8 @@ struct Params {
 
     Real cfl = 0.2;                // dt <= cfl h / max|u|
     Real dt_max = 1.0;             // [s]
+    Real dt_fixed = 0;             // > 0: every step is this long, whatever the limits say [s]
+    Real dt_floor = 0;             // the stable step below this stops the run (a blow-up) [s]
     Real t_end = 0;                // [s]
     Real output_interval = 0;      // [s]
 

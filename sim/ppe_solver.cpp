@@ -167,6 +167,7 @@ SolveReport solve_amg_pcg(const CsrMatrix& A, std::span<const Real> b, std::span
         cache.amg->setup(A);
         rep.setup_seconds =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        if (cache.keep_setup_matrix) cache.amg_setup_matrix = A;
         cache.amg_age = 0;
         ++cache.setups;
         rep.preconditioner_setup = true;

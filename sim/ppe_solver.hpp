@@ -28,6 +28,8 @@ struct PpeSolverCache {
     int amg_age = 0;                       // solves since the hierarchy was set up
     std::vector<Index> amg_row_of_particle;  // row of the hierarchy's matrix, or -1
     int setups = 0;                        // hierarchies built so far
+    bool keep_setup_matrix = false;        // keep a copy of the matrix each hierarchy is built on
+    CsrMatrix amg_setup_matrix;            // (checkpointing: a resumed run rebuilds the same one)
 };
 
 /// The solver of a run, as named in the scene's solver block.

@@ -66,6 +66,10 @@ Params<D> make_params(const SceneSpec& spec) {
     p.ppe.amg.strong_threshold = D == 2 ? 0.25 : 0.5;  // hypre's advice for 2D / 3D Laplacians
     p.cfl = spec.time.cfl;
     p.dt_max = spec.time.dt_max;
+    p.dt_fixed = spec.time.dt.value_or(0.0);
+    // 1e-3 of the still-water gravity limit 0.1 sqrt(h / g): a step that small means an
+    // acceleration of ~1e6 g or a speed of ~1e3 (h / 0.1 s), i.e. a blow-up in progress
+    p.dt_floor = spec.time.dt_floor.value_or(1e-4 * std::sqrt(p.kernel.h / 9.81));
     p.t_end = spec.time.end;
     p.output_interval = spec.time.output_interval;
     p.domain_min = to_vec<D>(spec.domain.min);

@@ -273,6 +273,8 @@ TimeSpec read_time(JsonReader& r) {
     t.output_interval = r.number("output_interval", NumberRange::positive());
     t.cfl = r.number_or("cfl", t.cfl, NumberRange::open_closed(0, 1));
     t.dt_max = r.number_or("dt_max", t.dt_max, NumberRange::positive());
+    t.dt = r.optional_number("dt", NumberRange::positive());
+    t.dt_floor = r.optional_number("dt_floor", NumberRange::non_negative());
     r.finish();
     if (t.output_interval > t.end) {
         r.fail_expected("output_interval", "a number <= time.end = " + format_number(t.end));
@@ -536,7 +538,9 @@ SceneSpec parse_scene_text(const std::string& text, const std::string& source,
     std::vector<Override> applied;
     for (const std::string& o : overrides) applied.push_back({o, apply_override(doc, o)});
     try {
-        return read_scene(doc, source);
+        SceneSpec spec = read_scene(doc, source);
+        spec.resolved_json = doc.dump();
+        return spec;
     } catch (const InputError& e) {
         // say so when the offending value came from the command line rather than the file
         for (auto it = applied.rbegin(); it != applied.rend(); ++it) {

@@ -73,6 +73,9 @@ struct TimeSpec {
     double output_interval = 0.0;  // required [s]
     double cfl = 0.2;              // dt <= cfl h / max|u|
     double dt_max = 1.0;           // [s]
+    std::optional<double> dt;      // fixed time step [s], replacing the adaptive one
+    std::optional<double> dt_floor;  // a stable step below it stops the run [s]; default
+                                     // 1e-3 of the gravity limit, 1e-4 sqrt(h / 9.81 m/s^2)
 };
 
 struct SolverSpec {
@@ -125,6 +128,8 @@ struct OutputSpec {
 
 struct SceneSpec {
     std::string source;            // file the scene came from (for messages)
+    std::string resolved_json;     // the JSON after --set, keys sorted: what a checkpoint keeps
+                                   // and a resumed run is checked against
     std::string name;              // default: file stem
     std::string description;
     int dimension = 2;             // 2 | 3

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "checkpoint.hpp"
 #include "isph_step.hpp"
 #include "scene/scene_builder.hpp"
 #include "scene/scene_loader.hpp"
@@ -36,20 +37,10 @@ struct Run2 {
     }
 };
 
-/// FNV-1a over the bits of positions, velocities and pressures.
+/// isph::state_hash() (every field of the state, sim/checkpoint.hpp) as a number.
 template <int D>
 std::uint64_t state_hash(const SimState<D>& s) {
-    std::uint64_t h = 1469598103934665603ULL;
-    auto mix = [&](const void* p, std::size_t n) {
-        const unsigned char* c = static_cast<const unsigned char*>(p);
-        for (std::size_t i = 0; i < n; ++i) { h ^= c[i]; h *= 1099511628211ULL; }
-    };
-    const Particles<D>& pa = s.particles;
-    mix(pa.x.data(), pa.x.size() * sizeof(Vec<D>));
-    mix(pa.u.data(), pa.u.size() * sizeof(Vec<D>));
-    mix(pa.p.data(), pa.p.size() * sizeof(Real));
-    mix(&s.time, sizeof(s.time));
-    return h;
+    return std::stoull(isph::state_hash<D>(s), nullptr, 16);
 }
 
 }  // namespace isph::test

@@ -1,0 +1,35 @@
+#pragma once
+// The checkpoint file: a header, the driver's record (sim/checkpoint.hpp's ByteWriter bytes) and
+// a CRC-32 of both, written atomically (temporary file, fsync, rename) so that a killed run
+// leaves either the previous checkpoint or the new one, never half of one.
+//
+//   offset  size  field
+//   0       8     magic "ISPHCKPT"
+//   8       4     format version (kCheckpointVersion)
+//   12      4     0x01020304 in the writer's byte order (the reader must match it)
+//   16      4     dimension (2 or 3)
+//   20      4     0
+//   24      8     payload length L
+//   32      L     payload
+//   32+L    4     CRC-32 (zlib) of bytes 0 .. 32+L
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+namespace isph {
+
+inline constexpr std::uint32_t kCheckpointVersion = 1;
+
+/// Writes the file. Throws render::OutputError naming `path`.
+void write_checkpoint_file(const std::string& path, int dimension, std::string_view payload);
+
+struct CheckpointFile {
+    int dimension = 0;
+    std::string payload;
+};
+
+/// Reads and verifies the file. Throws InputError naming `path` and what is wrong with it (not
+/// a checkpoint, another format version or byte order, truncated, checksum mismatch).
+CheckpointFile read_checkpoint_file(const std::string& path);
+
+}  // namespace isph

@@ -1,0 +1,120 @@
+#include "checkpoint.hpp"
+
+#include <cstdio>
+
+namespace isph {
+
+template <int D>
+void write_state(ByteWriter& w, const SimState<D>& s) {
+    w.value<Real>(s.time);
+    w.value<long long>(s.step);
+    w.value<Real>(s.dt_prev);
+    s.particles.for_each_array([&](const auto& a) { w.vector(a); });
+    w.vector(s.grad_p);
+    w.value<std::uint64_t>(s.bodies.size());
+    for (const BodyState<D>& b : s.bodies) {
+        w.value(b.centre);
+        w.value(b.orientation);
+        w.value(b.velocity);
+        w.value(b.omega);
+        w.value(b.force);
+        w.value(b.torque);
+    }
+}
+
+template <int D>
+void read_state(ByteReader& r, SimState<D>& s) {
+    const std::size_t n = s.particles.size();
+    const std::vector<Kind> kinds = s.particles.kind;
+    const std::vector<std::int32_t> ids = s.particles.body;
+    const std::size_t bodies = s.bodies.size();
+    SimState<D> t;
+    t.time = r.value<Real>("the time");
+    t.step = r.value<long long>("the step count");
+    t.dt_prev = r.value<Real>("the last time step");
+    t.particles.for_each_array([&](auto& a) {
+        r.vector(a, "the particle arrays");
+        if (a.size() != n)
+            throw CheckpointError("it holds " + std::to_string(a.size()) +
+                                  " particles, the scene makes " + std::to_string(n));
+    });
+    if (t.particles.kind != kinds || t.particles.body != ids)
+        throw CheckpointError("its particles are not the scene's (fluid, wall and body "
+                              "particles differ)");
+    r.vector(t.grad_p, "the pressure gradient");
+    if (t.grad_p.size() != n) throw CheckpointError("its pressure gradient has the wrong size");
+    const auto nb = r.value<std::uint64_t>("the body count");
+    if (nb != bodies)
+        throw CheckpointError("it holds " + std::to_string(nb) + " bodies, the scene has " +
+                              std::to_string(bodies));
+    t.bodies.resize(bodies);
+    for (BodyState<D>& b : t.bodies) {
+        b.centre = r.value<Vec<D>>("a body");
+        b.orientation = r.value<typename Rotation<D>::Orientation>("a body");
+        b.velocity = r.value<Vec<D>>("a body");
+        b.omega = r.value<typename Rotation<D>::Omega>("a body");
+        b.force = r.value<Vec<D>>("a body");
+        b.torque = r.value<typename Rotation<D>::Omega>("a body");
+    }
+    s = std::move(t);
+}
+
+void write_solver_cache(ByteWriter& w, const PpeSolverCache& c) {
+    w.value<std::int32_t>(c.amg_age);
+    w.value<std::int32_t>(c.setups);
+    w.vector(c.amg_row_of_particle);
+    const CsrMatrix& A = c.amg_setup_matrix;
+    w.value<Index>(A.rows);
+    w.vector(A.row_ptr);
+    w.vector(A.col);
+    w.vector(A.val);
+}
+
+void read_solver_cache(ByteReader& r, PpeSolverCache& c, const AmgOptions& options) {
+    c.amg_age = r.value<std::int32_t>("the solver's state");
+    c.setups = r.value<std::int32_t>("the solver's state");
+    r.vector(c.amg_row_of_particle, "the solver's row map");
+    CsrMatrix& A = c.amg_setup_matrix;
+    A.rows = r.value<Index>("the solver's matrix");
+    r.vector(A.row_ptr, "the solver's matrix");
+    r.vector(A.col, "the solver's matrix");
+    r.vector(A.val, "the solver's matrix");
+    const bool empty = A.rows == 0 && A.row_ptr.empty();
+    if (!empty && (A.rows < 0 || A.row_ptr.size() != static_cast<std::size_t>(A.rows) + 1 ||
+                   A.row_ptr.front() != 0 || A.row_ptr.back() != static_cast<Index>(A.col.size()) ||
+                   A.col.size() != A.val.size()))
+        throw CheckpointError("its solver matrix is inconsistent");
+    for (std::size_t i = 0; !empty && i + 1 < A.row_ptr.size(); ++i)
+        if (A.row_ptr[i] > A.row_ptr[i + 1]) throw CheckpointError("its solver matrix is inconsistent");
+    for (Index j : A.col)
+        if (j < 0 || j >= A.rows) throw CheckpointError("its solver matrix is inconsistent");
+    if (!c.amg) c.amg = std::make_shared<AmgPreconditioner>(options);
+    if (A.rows > 0) c.amg->setup(A);
+}
+
+std::string fnv1a_hex(std::string_view bytes) {
+    std::uint64_t h = 0xcbf29ce484222325ull;
+    for (unsigned char b : bytes) {
+        h ^= b;
+        h *= 0x100000001b3ull;
+    }
+    char buf[17];
+    std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+    return buf;
+}
+
+template <int D>
+std::string state_hash(const SimState<D>& s) {
+    ByteWriter w;
+    write_state<D>(w, s);
+    return fnv1a_hex(w.bytes());
+}
+
+template void write_state<2>(ByteWriter&, const SimState<2>&);
+template void write_state<3>(ByteWriter&, const SimState<3>&);
+template void read_state<2>(ByteReader&, SimState<2>&);
+template void read_state<3>(ByteReader&, SimState<3>&);
+template std::string state_hash<2>(const SimState<2>&);
+template std::string state_hash<3>(const SimState<3>&);
+
+}  // namespace isph
