@@ -19,7 +19,10 @@ if(CMAKE_BUILD_TYPE STREQUAL "Release")
   add_compile_options(-O2)
 endif()
 if(ISPH_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  # any undefined behaviour aborts (a test fails), -g1: line numbers in the reports
+  # (-Wno-maybe-uninitialized: GCC 12 warns inside <regex> under ASan, a known false positive)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer -g1 -Wno-maybe-uninitialized)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

@@ -20,6 +20,7 @@
 #include "app/atomic_write.hpp"
 #include "app/body_table.hpp"
 #include "app/checkpoint_file.hpp"
+#include "app/machine_limits.hpp"
 #include "app/probe_table.hpp"
 #include "app/progress_bar.hpp"
 #include "app/vtk_writer.hpp"
@@ -786,6 +787,8 @@ ResumePoint read_resume(const std::string& out_dir) {
 RunSummary run(const SceneSpec& spec, const RunOptions& options) {
     // results do not depend on the thread count (fixed-order reductions), only the speed does
     if (options.threads > 0) omp_set_num_threads(options.threads);
+    // before any particle is allocated
+    check_scene_fits(spec, available_memory_bytes());
     if (spec.dimension == 3) return Driver<3>(spec, options).run();
     return Driver<2>(spec, options).run();
 }
