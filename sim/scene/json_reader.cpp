@@ -136,6 +136,7 @@ class StrictJsonChecker {
     bool string(json::string_t&) { return value(); }
     bool binary(json::binary_t&) { return value(); }
     bool start_object(std::size_t) {
+        check_depth();
         frames_.push_back(Frame{true, {}, {}, 0});
         return true;
     }
@@ -153,6 +154,7 @@ class StrictJsonChecker {
         return value();
     }
     bool start_array(std::size_t) {
+        check_depth();
         frames_.push_back(Frame{false, {}, {}, 0});
         return true;
     }
@@ -173,6 +175,15 @@ class StrictJsonChecker {
         std::string key;             // current key (objects)
         std::size_t index;           // current index (arrays)
     };
+
+    // a scene is at most 5 levels deep; far deeper input (found by the fuzzer) would make the
+    // recursive printing of error messages overflow the stack
+    void check_depth() const {
+        if (frames_.size() >= kMaxJsonDepth)
+            throw InputError(source_, container_pointer(),
+                             "expected JSON nested at most " + std::to_string(kMaxJsonDepth) +
+                                 " levels deep, got deeper");
+    }
 
     // a finished value advances the enclosing array's index
     bool value() {
@@ -196,6 +207,20 @@ class StrictJsonChecker {
 };
 
 }  // namespace
+
+std::size_t json_depth(const json& value) {
+    // iterative: the value may come from --set, unchecked
+    std::size_t deepest = 0;
+    std::vector<std::pair<const json*, std::size_t>> stack{{&value, 1}};
+    while (!stack.empty()) {
+        const auto [v, depth] = stack.back();
+        stack.pop_back();
+        if (!v->is_structured()) continue;
+        deepest = std::max(deepest, depth);
+        for (const json& child : *v) stack.push_back({&child, depth + 1});
+    }
+    return deepest;
+}
 
 json parse_json(const std::string& text, const std::string& source) {
     StrictJsonChecker checker(text, source);

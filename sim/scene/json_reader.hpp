@@ -48,6 +48,11 @@ struct NumberRange {
 /// resolve to the last one) throw InputError naming `source` and the line and column.
 nlohmann::json parse_json(const std::string& text, const std::string& source);
 
+/// Objects and arrays may nest this deep in a scene (parse_json refuses deeper input).
+inline constexpr std::size_t kMaxJsonDepth = 32;
+/// Levels of objects and arrays in `value` (a number: 0, [1]: 1, {"a": [1]}: 2).
+std::size_t json_depth(const nlohmann::json& value);
+
 /// Compact text of a JSON value for messages, cut to at most `max_chars` characters.
 std::string brief_json(const nlohmann::json& value, std::size_t max_chars = 60);
 

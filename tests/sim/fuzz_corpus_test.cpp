@@ -53,5 +53,22 @@ TEST(FuzzCorpus, EveryInputLoadsOrIsRefusedWithInputError) {
     EXPECT_LT(loaded, inputs);  // most hostile inputs are refused
 }
 
+// found by the sanitizer run of the corpus: 20000 nested arrays overflowed the stack in the
+// (recursive) printing of the error message; now the depth is refused while parsing
+TEST(FuzzCorpus, DeepNestingIsRefusedWithItsLimit) {
+    const std::string deep = std::string(100000, '[') + std::string(100000, ']');
+    for (const auto& [text, overrides] :
+         std::vector<std::pair<std::string, std::vector<std::string>>>{
+             {deep, {}}, {"{\"a\": " + deep + "}", {}}, {"{}", {"render.width=" + deep}}}) {
+        try {
+            parse_scene_text(text, "deep.json", overrides);
+            ADD_FAILURE() << "accepted";
+        } catch (const InputError& e) {
+            EXPECT_NE(std::string(e.what()).find("nested at most 32 levels deep"), std::string::npos)
+                << std::string(e.what()).substr(0, 200);
+        }
+    }
+}
+
 }  // namespace
 }  // namespace isph
