@@ -1,5 +1,7 @@
 #include "atomic_write.hpp"
 
+#include <unistd.h>
+
 #include <charconv>
 #include <cstdio>
 
@@ -8,11 +10,13 @@
 
 namespace isph {
 
-void write_file_atomically(const std::string& path, std::string_view data) {
+void write_file_atomically(const std::string& path, std::string_view data, bool sync) {
     render::detail::TempFile tmp = render::detail::create_temp_beside(path);
     std::string why;
     if (std::fwrite(data.data(), 1, data.size(), tmp.file) != data.size())
         why = render::detail::errno_message("cannot write '" + tmp.tmp_path + "'");
+    if (sync && why.empty() && (std::fflush(tmp.file) != 0 || ::fsync(::fileno(tmp.file)) != 0))
+        why = render::detail::errno_message("cannot flush '" + tmp.tmp_path + "'");
     if (std::fclose(tmp.file) != 0 && why.empty())
         why = render::detail::errno_message("cannot close '" + tmp.tmp_path + "'");
     if (!why.empty()) {

@@ -1,7 +1,5 @@
 #include "checkpoint_file.hpp"
 
-#include <fcntl.h>
-#include <unistd.h>
 #include <zlib.h>
 
 #include <cerrno>
@@ -10,7 +8,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "render/atomic_file.hpp"
+#include "app/atomic_write.hpp"
 #include "render/output_error.hpp"
 #include "sim/scene/scene_loader.hpp"
 
@@ -58,21 +56,7 @@ void write_checkpoint_file(const std::string& path, int dimension, std::string_v
     file.append(payload);
     put<std::uint32_t>(file, crc_of(file));
 
-    render::detail::TempFile tmp = render::detail::create_temp_beside(path);
-    std::string why;
-    if (std::fwrite(file.data(), 1, file.size(), tmp.file) != file.size())
-        why = render::detail::errno_message("cannot write '" + tmp.tmp_path + "'");
-    // on disk before the rename, so that a crash of the machine (not only of the process) never
-    // leaves the name on an incomplete file
-    if (why.empty() && (std::fflush(tmp.file) != 0 || ::fsync(::fileno(tmp.file)) != 0))
-        why = render::detail::errno_message("cannot flush '" + tmp.tmp_path + "'");
-    if (std::fclose(tmp.file) != 0 && why.empty())
-        why = render::detail::errno_message("cannot close '" + tmp.tmp_path + "'");
-    if (!why.empty()) {
-        std::remove(tmp.tmp_path.c_str());
-        throw render::OutputError(path, why);
-    }
-    render::detail::rename_into_place(tmp.tmp_path, path);
+    write_file_atomically(path, file, /*sync=*/true);
 }
 
 CheckpointFile read_checkpoint_file(const std::string& path) {
