@@ -152,13 +152,13 @@ void prepare_output(const OutputLayout& out, const std::string& scene_name) {
     if (out.frames) make_dir(out.frames_dir());
     if (out.particles) make_dir(out.particles_dir());
     if (fs::is_directory(out.frames_dir(), ec))
-        remove_numbered(out.frames_dir(), std::regex(R"(frame_\d{5,}\.png)"));
+        remove_numbered(out.frames_dir(), std::regex(R"(frame_\d{5,9}\.png)"));
     if (fs::is_directory(out.particles_dir(), ec))
-        remove_numbered(out.particles_dir(), std::regex(R"(particles_(\d{5,}|diverged)\.vtp)"));
+        remove_numbered(out.particles_dir(), std::regex(R"(particles_(\d{5,9}|diverged)\.vtp)"));
     // an earlier run's checkpoint must not be resumed into this run's outputs
     fs::remove(out.checkpoint_file(), ec);
     if (fs::is_directory(out.checkpoint_frames_dir(), ec))
-        remove_numbered(out.checkpoint_frames_dir(), std::regex(R"(frame_\d{5,}\.png)"));
+        remove_numbered(out.checkpoint_frames_dir(), std::regex(R"(frame_\d{5,9}\.png)"));
 }
 
 // a resumed run keeps outputs 0 .. first-1 and clears what the interrupted run wrote after them
@@ -169,12 +169,12 @@ void prepare_resumed_output(const OutputLayout& out, const std::string& scene_na
     if (out.frames) make_dir(out.frames_dir());
     if (out.particles) make_dir(out.particles_dir());
     if (fs::is_directory(out.frames_dir(), ec))
-        remove_numbered_from(out.frames_dir(), std::regex(R"(frame_(\d{5,})\.png)"), first);
+        remove_numbered_from(out.frames_dir(), std::regex(R"(frame_(\d{5,9})\.png)"), first);
     if (fs::is_directory(out.checkpoint_frames_dir(), ec))
-        remove_numbered_from(out.checkpoint_frames_dir(), std::regex(R"(frame_(\d{5,})\.png)"),
+        remove_numbered_from(out.checkpoint_frames_dir(), std::regex(R"(frame_(\d{5,9})\.png)"),
                              first);
     if (fs::is_directory(out.particles_dir(), ec)) {
-        remove_numbered_from(out.particles_dir(), std::regex(R"(particles_(\d{5,})\.vtp)"), first);
+        remove_numbered_from(out.particles_dir(), std::regex(R"(particles_(\d{5,9})\.vtp)"), first);
         fs::remove(out.particles_dir() / "particles_diverged.vtp", ec);
     }
 }
@@ -350,13 +350,24 @@ class Driver {
     // after output k: keep its record (the checkpoint of a failure), and write it out when a
     // multiple of checkpoint_every has been reached
     void checkpoint() {
-        last_record_ = record();
         const double eps = 1e-9 * spec_.time.output_interval;
-        if (state_.time < next_checkpoint_ - eps) return;
+        const bool due = state_.time >= next_checkpoint_ - eps;
+        // moved on before the record is made, so that a run resumed from it takes its next
+        // checkpoint where the uninterrupted run does
+        if (due) next_checkpoint_ = next_multiple_after(state_.time);
+        last_record_ = record();
+        if (!due) return;
         make_dir(out_.checkpoint_dir());
         write_checkpoint_file(out_.checkpoint_file(), D, last_record_);
-        while (next_checkpoint_ <= state_.time + eps) next_checkpoint_ += opt_.checkpoint_every;
         last_checkpoint_time_ = state_.time;
+    }
+
+    // the first multiple of checkpoint_every after t (a closed form: a loop adding a tiny
+    // interval would never end)
+    double next_multiple_after(double t) const {
+        const double every = opt_.checkpoint_every;
+        const double eps = 1e-9 * spec_.time.output_interval;
+        return every * (std::floor((t + eps) / every) + 1.0);
     }
 
     // reads the record of `rp` back (the scene part was checked by the caller); returns the
@@ -376,7 +387,7 @@ class Driver {
             (void)r.value<long long>("the header");
             frames_ = r.value<std::int32_t>("the output count");
             const double next = r.value<double>("the checkpoint time");
-            next_checkpoint_ = every == opt_.checkpoint_every ? next : rp.time + opt_.checkpoint_every;
+            next_checkpoint_ = every == opt_.checkpoint_every ? next : next_multiple_after(rp.time);
             const bool has_range = r.value<std::uint8_t>("the colour range") != 0;
             render::PressureRange range;
             range.vmin = r.value<double>("the colour range");
@@ -414,7 +425,13 @@ class Driver {
         }
         prepare_resumed_output(out_, spec_.name, frames_);
         if (!frame_hashes_.empty()) final_hash_ = frame_hashes_.back();
+        // the tables as they were at the checkpoint (the interrupted run may have gone further)
+        std::error_code ec;
         if (out_.particles && !pvd_.empty()) write_pvd(out_.pvd(), pvd_);
+        else fs::remove(out_.pvd(), ec);
+        if (out_.probes) probes_.write(out_.probes_csv());
+        if (!prm_.bodies.empty()) bodies_.write(out_.bodies_csv());
+        last_checkpoint_time_ = rp.time;
         if (video_) rebuild_video(rp);
         resumed_time_ = state_.time;
         resumed_step_ = state_.step;

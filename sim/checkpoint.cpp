@@ -88,8 +88,18 @@ void read_solver_cache(ByteReader& r, PpeSolverCache& c, const AmgOptions& optio
         if (A.row_ptr[i] > A.row_ptr[i + 1]) throw CheckpointError("its solver matrix is inconsistent");
     for (Index j : A.col)
         if (j < 0 || j >= A.rows) throw CheckpointError("its solver matrix is inconsistent");
+    // the row map indexes the hierarchy's vectors: every entry must be a row of its matrix
+    if (c.amg_age < 0 || c.setups < 0 || (A.rows == 0 && !c.amg_row_of_particle.empty()))
+        throw CheckpointError("its solver state is inconsistent");
+    for (Index r : c.amg_row_of_particle)
+        if (r < -1 || r >= A.rows) throw CheckpointError("its solver row map is inconsistent");
     if (!c.amg) c.amg = std::make_shared<AmgPreconditioner>(options);
-    if (A.rows > 0) c.amg->setup(A);
+    try {
+        if (A.rows > 0) c.amg->setup(A);
+    } catch (const std::exception& e) {
+        throw CheckpointError(std::string("its solver matrix is refused by the AMG setup: ") +
+                              e.what());
+    }
 }
 
 std::string fnv1a_hex(std::string_view bytes) {

@@ -492,8 +492,8 @@ std::string apply_override(json& doc, const std::string& text) {
     const std::string value_text = text.substr(eq + 1);
     json value = json::parse(value_text, nullptr, /*allow_exceptions=*/false);
     if (value.is_discarded()) value = value_text;
-    if (json_depth(value) >= kMaxJsonDepth)
-        fail_override(text, "", "expected a value nested at most " +
+    if (path.size() + json_depth(value) >= kMaxJsonDepth)
+        fail_override(text, "", "expected a path and value nested at most " +
                                     std::to_string(kMaxJsonDepth) + " levels deep, got deeper");
 
     json* node = &doc;

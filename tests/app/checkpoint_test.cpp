@@ -119,6 +119,32 @@ TEST(Checkpoint, ResumeExtendsARunAndRebuildsItsVideoFromCheckpointFrames) {
     if (!HasFailure()) fs::remove_all(dir);
 }
 
+// checkpoints every 0.05 s with outputs every 0.025 s: a run resumed from the checkpoint at
+// 0.05 s takes none at 0.075 s, as the uninterrupted run does (the record keeps the time of the
+// next checkpoint, not of the one it is)
+TEST(Checkpoint, ResumedRunKeepsTheCheckpointSchedule) {
+    const fs::path dir = fresh_dir("checkpoint_schedule");
+    testing::write_text(dir / "scene.json", testing::kTinyStillWater);
+    const std::string scene = quoted((dir / "scene.json").string()) + " --no-video --quiet";
+    ASSERT_EQ(run_isph(dir, scene + " --out " + quoted((dir / "ref").string()) +
+                                " --end-time 0.075 --checkpoint-every 0.05")
+                  .exit_code,
+              0);
+    ASSERT_EQ(run_isph(dir, scene + " --out " + quoted((dir / "part").string()) +
+                                " --end-time 0.05 --checkpoint-every 0.05")
+                  .exit_code,
+              0);
+    const testing::CommandResult r = run_isph(
+        dir, "--resume " + quoted((dir / "part").string()) + " --end-time 0.075 --no-video --quiet");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const json a = run_json(dir / "ref"), b = run_json(dir / "part");
+    EXPECT_DOUBLE_EQ(a["checkpoints"]["last_time"].get<double>(), 0.05);
+    EXPECT_EQ(a["checkpoints"]["last_time"], b["checkpoints"]["last_time"]);
+    EXPECT_EQ(a["final_state_hash"], b["final_state_hash"]);
+    EXPECT_TRUE(read_text(dir / "ref" / "probes.csv") == read_text(dir / "part" / "probes.csv"));
+    if (!HasFailure()) fs::remove_all(dir);
+}
+
 // a finished tiny run with a checkpoint at its end, to damage
 fs::path checkpointed_run(const fs::path& dir) {
     testing::write_text(dir / "scene.json", testing::kTinyStillWater);
