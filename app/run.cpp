@@ -181,6 +181,18 @@ void prepare_resumed_output(const OutputLayout& out, const std::string& scene_na
 
 constexpr const char* kRecordTag = "isph-run";
 
+// the head of a run record, as Driver::record() writes it: what --resume needs before the scene
+// is loaded
+void read_record_header(ByteReader& r, ResumePoint& rp) {
+    if (r.string("the header") != kRecordTag) throw CheckpointError("not a run record");
+    rp.source = r.string("the header");
+    rp.scene_json = r.string("the header");
+    rp.end_time = r.value<double>("the header");
+    rp.checkpoint_every = r.value<double>("the header");
+    rp.time = r.value<double>("the header");
+    rp.step = r.value<long long>("the header");
+}
+
 // wall time of the output stages [s]
 struct OutputTimes {
     double render = 0, png = 0, video = 0, vtk = 0, probes = 0;
@@ -378,13 +390,9 @@ class Driver {
         };
         try {
             ByteReader r(rp.payload);
-            (void)r.string("the header");  // tag, source, scene, end, interval: read_resume()
-            (void)r.string("the header");
-            (void)r.string("the header");
-            (void)r.value<double>("the header");
-            const double every = r.value<double>("the header");
-            (void)r.value<double>("the header");
-            (void)r.value<long long>("the header");
+            ResumePoint head;  // checked by read_resume()
+            read_record_header(r, head);
+            const double every = head.checkpoint_every;
             frames_ = r.value<std::int32_t>("the output count");
             const double next = r.value<double>("the checkpoint time");
             next_checkpoint_ = every == opt_.checkpoint_every ? next : next_multiple_after(rp.time);
@@ -788,13 +796,7 @@ ResumePoint read_resume(const std::string& out_dir) {
     rp.payload = std::move(file.payload);
     try {
         ByteReader r(rp.payload);
-        if (r.string("the header") != kRecordTag) throw CheckpointError("not a run record");
-        rp.source = r.string("the header");
-        rp.scene_json = r.string("the header");
-        rp.end_time = r.value<double>("the header");
-        rp.checkpoint_every = r.value<double>("the header");
-        rp.time = r.value<double>("the header");
-        rp.step = r.value<long long>("the header");
+        read_record_header(r, rp);
     } catch (const CheckpointError& e) {
         throw InputError(rp.path, "", std::string("checkpoint refused: ") + e.what());
     }
