@@ -18,7 +18,7 @@
 
 namespace isph {
 
-inline constexpr std::uint32_t kCheckpointVersion = 1;
+inline constexpr std::uint32_t kCheckpointVersion = 2;  // 2: the wave gauges
 
 /// Writes the file. Throws render::OutputError naming `path`.
 void write_checkpoint_file(const std::string& path, int dimension, std::string_view payload);

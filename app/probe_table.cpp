@@ -14,6 +14,14 @@ std::optional<double> sample_probe(const ProbeSpec& probe, const Params<D>& prm,
     if (probe.type == "pressure") return pressure_at<D>(pa, to_vec<D>(probe.at), prm.kernel);
     if (probe.type == "surface_height") return surface_height<D>(pa, probe.x, prm.d0);
     if (probe.type == "front") return surge_front<D>(pa, prm.d0);
+    if (probe.type == "wave_gauge") {
+        const std::optional<Real> y = surface_height<D>(pa, probe.x, prm.d0);
+        return y ? std::optional<double>(*y - probe.level) : std::nullopt;
+    }
+    if (probe.type == "run_up") {
+        const std::optional<Real> y = run_up_height<D>(pa, probe.x, prm.d0);
+        return y ? std::optional<double>(*y - probe.level) : std::nullopt;
+    }
     if (probe.type == "kinetic_energy") return kinetic_energy<D>(pa);
     if (probe.type == "potential_energy") return potential_energy<D>(pa, prm.g);
     throw std::invalid_argument("unknown probe type '" + probe.type + "'");

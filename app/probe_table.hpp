@@ -44,6 +44,17 @@ class ProbeTable {
     void save(ByteWriter& w) const;
     void restore(ByteReader& r);
     std::size_t rows() const { return rows_.size(); }
+    /// The sample times, and probe p's values at them.
+    std::vector<double> times() const {
+        std::vector<double> t;
+        for (const Row& r : rows_) t.push_back(r.time);
+        return t;
+    }
+    std::vector<std::optional<double>> column(std::size_t p) const {
+        std::vector<std::optional<double>> v;
+        for (const Row& r : rows_) v.push_back(r.values[p]);
+        return v;
+    }
 
    private:
     struct Row {

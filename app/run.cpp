@@ -22,6 +22,7 @@
 #include "app/checkpoint_file.hpp"
 #include "app/machine_limits.hpp"
 #include "app/probe_table.hpp"
+#include "app/wave_gauges.hpp"
 #include "app/progress_bar.hpp"
 #include "app/vtk_writer.hpp"
 #include "render/atomic_file.hpp"
@@ -146,8 +147,8 @@ void prepare_output(const OutputLayout& out, const std::string& scene_name) {
         std::remove(probe.tmp_path.c_str());
     }
     std::error_code ec;
-    for (const std::string& f :
-         {out.pvd(), out.probes_csv(), out.run_json(), out.video_file(scene_name)})
+    for (const std::string& f : {out.pvd(), out.probes_csv(), out.run_json(),
+                                 out.video_file(scene_name), (out.root / "gauges.csv").string()})
         fs::remove(f, ec);
     if (out.frames) make_dir(out.frames_dir());
     if (out.particles) make_dir(out.particles_dir());
@@ -244,6 +245,14 @@ struct StepStats {
     }
 };
 
+// the probes sampled at output times (wave gauges have their own table)
+std::vector<ProbeSpec> output_time_probes(const SceneSpec& spec) {
+    std::vector<ProbeSpec> p;
+    for (const ProbeSpec& q : spec.probes)
+        if (!is_step_probe(q)) p.push_back(q);
+    return p;
+}
+
 nlohmann::json finite_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nullptr; }
 
 template <int D>
@@ -256,7 +265,8 @@ class Driver {
           times_(output_times(t_end_, spec.time.output_interval)),
           prm_(make_params<D>(spec)),
           state_(make_initial_state<D>(spec, prm_)),
-          probes_(spec.probes),
+          probes_(output_time_probes(spec)),
+          gauges_(spec),
           progress_(!opt.quiet, t_end_, static_cast<int>(times_.size()) + 1) {
         prm_.t_end = t_end_;
         out_.root = opt.out_dir.empty() ? fs::path(default_out_dir(spec)) : fs::path(opt.out_dir);
@@ -265,7 +275,7 @@ class Driver {
         // a figure block needs the particle files of its times, written even when the scene
         // asks for no others
         out_.particles = spec.output.particles || spec.figure.present;
-        out_.probes = !spec.probes.empty();
+        out_.probes = !probes_.empty();
         render_ = out_.frames || out_.video || opt.want_hash;
         checkpointing_ = opt.checkpoint_every > 0;
         next_checkpoint_ = opt.checkpoint_every;
@@ -291,13 +301,21 @@ class Driver {
         const std::size_t first = opt_.resume ? restore(*opt_.resume) : 0;
         try {
             if (!opt_.resume) {
+                if (!gauges_.empty()) gauges_.sample<D>(state_.time, prm_, state_.particles);
                 write_outputs(0);
                 if (checkpointing_) last_record_ = record();
             }
             for (std::size_t k = first; k < times_.size(); ++k) {
                 // advance() lands exactly on the output time
                 while (state_.time < times_[k]) {
-                    const StepReport r = advance<D>(prm_, state_, ws_, times_[k]);
+                    // a surface profile's time is landed on as an output time is
+                    // (one that is an output time up to round-off is that output time: a
+                    // step of 1e-15 s between the two blows the pressure up)
+                    const double profile = gauges_.next_profile_time(state_.time);
+                    const double target =
+                        profile < times_[k] - 1e-9 * std::max(1.0, times_[k]) ? profile : times_[k];
+                    const StepReport r = advance<D>(prm_, state_, ws_, target);
+                    if (!gauges_.empty()) gauges_.sample<D>(state_.time, prm_, state_.particles);
                     stats_.add(r);
                     step_times_ += r.times;
                     progress_.update(state_.time, state_.step, frames_ - 1, r.ppe.iterations);
@@ -350,6 +368,7 @@ class Driver {
             w.string(e.file);
         }
         probes_.save(w);
+        gauges_.save(w);
         w.string(bodies_.csv());
         w.value<std::uint64_t>(frame_hashes_.size());
         for (const std::string& h : frame_hashes_) w.string(h);
@@ -409,6 +428,7 @@ class Driver {
                 pvd_.push_back({t, r.string("the particle file list")});
             }
             probes_.restore(r);
+            gauges_.restore(r);
             bodies_.restore(r.string("the body table"));
             const auto n_hash = r.value<std::uint64_t>("the frame hashes");
             if (n_hash > r.remaining()) throw CheckpointError("truncated in the frame hashes");
@@ -438,6 +458,7 @@ class Driver {
         if (out_.particles && !pvd_.empty()) write_pvd(out_.pvd(), pvd_);
         else fs::remove(out_.pvd(), ec);
         if (out_.probes) probes_.write(out_.probes_csv());
+        if (!gauges_.empty()) gauges_.write(out_.root);
         if (!prm_.bodies.empty()) bodies_.write(out_.bodies_csv());
         last_checkpoint_time_ = rp.time;
         if (video_) rebuild_video(rp);
@@ -531,7 +552,8 @@ class Driver {
                 range_ = render::run_color_range<D>(spec_.render, state_.particles, density,
                                                     static_cast<int>(prm_.bodies.size()));
             const render::Frame frame =
-                render::build_frame<D>(settings_, state_, *range_, body_outlines(), density);
+                render::build_frame<D>(settings_, state_, *range_, body_outlines(), density,
+                                       moving_wall_outlines());
             const render::Image image = renderer_->draw(frame);
             final_hash_ = render::image_hash(image);
             frame_hashes_.push_back(final_hash_);
@@ -566,6 +588,11 @@ class Driver {
             probes_.write(out_.probes_csv());
             out_times_.probes += seconds_since(t0);
         }
+        if (!gauges_.empty()) {
+            const Clock::time_point t0 = Clock::now();
+            gauges_.write(out_.root);
+            out_times_.probes += seconds_since(t0);
+        }
         if (!prm_.bodies.empty()) {
             const Clock::time_point t0 = Clock::now();
             bodies_.sample<D>(prm_, state_);
@@ -580,6 +607,20 @@ class Driver {
         for (double f : spec_.figure.times)
             if (std::abs(f - t) <= 1e-9 * std::max(1.0, std::abs(f))) return true;
         return false;
+    }
+
+    // each moving wall's box where its trajectory has taken it (2D wall geometry only)
+    render::BodyOutlines moving_wall_outlines() const {
+        render::BodyOutlines out;
+        if (D != 2 || spec_.render.walls != "geometry") return out;
+        for (const MovingWall<D>& w : prm_.moving_walls) {
+            const Vec<D> shift = w.trajectory.displacement(state_.time) * w.direction;
+            const BoxSpec& b = spec_.walls[static_cast<std::size_t>(w.wall_id)].box;
+            const float x0 = static_cast<float>(b.min[0] + shift[0]), x1 = static_cast<float>(b.max[0] + shift[0]);
+            const float y0 = static_cast<float>(b.min[1] + shift[1]), y1 = static_cast<float>(b.max[1] + shift[1]);
+            out.push_back({{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}});
+        }
+        return out;
     }
 
     // each body's box at its current pose, in x-y
@@ -736,6 +777,8 @@ class Driver {
             {"probes", out_.probes ? json("probes.csv") : json(nullptr)},
             {"bodies", prm_.bodies.empty() ? json(nullptr) : json("bodies.csv")},
         };
+        if (!gauges_.empty()) j["wave"] = gauges_.summary(spec_);
+        if (!gauges_.empty()) j["outputs"]["gauges"] = gauges_.files();
         for (const auto& [key, value] : extra.items()) j[key] = value;
         write_file_atomically(out_.run_json(), j.dump(2) + "\n");
     }
@@ -755,6 +798,7 @@ class Driver {
     std::unique_ptr<render::VideoWriter> video_;
     std::vector<PvdEntry> pvd_;
     ProbeTable probes_;
+    WaveGauges gauges_;
     BodyTable bodies_;
     ProgressBar progress_;
     CellGrid<D> out_grid_;  // output-time neighbour search (summation density)

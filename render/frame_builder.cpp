@@ -53,7 +53,19 @@ FrameSettings frame_settings(const SceneSpec& spec) {
             const float x1 = static_cast<float>(w.box.max[0]), y1 = static_cast<float>(w.box.max[1]);
             const float tf = static_cast<float>(t);
             if (w.type == "box") {
-                f.wall_rects.push_back({x0, y0, x1, y1});
+                // a moving wall is drawn where it is (build_frame's moving_walls)
+                if (w.motion == "fixed") f.wall_rects.push_back({x0, y0, x1, y1});
+            } else if (w.type == "slope") {
+                // the region under the line from the toe, clipped to the box
+                const float toe = static_cast<float>(w.toe_x);
+                const float slope = static_cast<float>(std::tan(w.angle * 3.14159265358979323846 / 180.0));
+                const float y_end = y0 + (x1 - toe) * slope;
+                if (y_end <= y1) {
+                    f.wall_polygons.push_back({{toe, y0}, {x1, y_end}, {x1, y0}});
+                } else {
+                    const float x_top = toe + (y1 - y0) / slope;
+                    f.wall_polygons.push_back({{toe, y0}, {x_top, y1}, {x1, y1}, {x1, y0}});
+                }
             } else {
                 f.wall_rects.push_back({x0 - tf, y0 - tf, x1 + tf, y0});  // bed
                 f.wall_rects.push_back({x0 - tf, y0, x0, y1});            // left
@@ -137,7 +149,8 @@ std::string time_label(double t) {
 
 template <int D>
 Frame build_frame(const FrameSettings& settings, const SimState<D>& s, const PressureRange& range,
-                  const BodyOutlines& bodies, std::span<const Real> density) {
+                  const BodyOutlines& bodies, std::span<const Real> density,
+                  const BodyOutlines& moving_walls) {
     const Particles<D>& pa = s.particles;
     Frame f;
     f.width = settings.width;
@@ -182,6 +195,21 @@ Frame build_frame(const FrameSettings& settings, const SimState<D>& s, const Pre
             c = colormap_rgba(settings.colormap, span > 0 ? (pa.body[i] - range.vmin) / span : 0.0);
         f.discs.push_back({static_cast<float>(pa.x[i][0]), static_cast<float>(pa.x[i][1]), r, c});
     }
+    // walls drawn as polygons (slopes, moving walls) go over the discs: no fluid disc reaches
+    // into them
+    if (wall_geometry || !settings.wall_polygons.empty() || !moving_walls.empty()) {
+        auto wall_polygon = [&](const std::vector<std::array<float, 2>>& pts) {
+            Polyline pl;
+            pl.points = pts;
+            pl.closed = true;
+            pl.line = kWallColor;
+            pl.fill = kWallColor;
+            pl.width_px = 1.0f;
+            f.outlines.push_back(std::move(pl));
+        };
+        for (const auto& p : settings.wall_polygons) wall_polygon(p);
+        for (const auto& p : moving_walls) wall_polygon(p);
+    }
     if (D == 2 && settings.surface_line) {
         std::vector<Point2> xy;
         for (std::size_t i = 0; i < pa.size(); ++i)
@@ -216,9 +244,11 @@ Frame build_frame(const FrameSettings& settings, const SimState<D>& s, const Pre
 template PressureRange auto_pressure_range<2>(const Particles<2>&);
 template PressureRange auto_pressure_range<3>(const Particles<3>&);
 template Frame build_frame<2>(const FrameSettings&, const SimState<2>&, const PressureRange&,
-                              const BodyOutlines&, std::span<const Real>);
+                              const BodyOutlines&, std::span<const Real>,
+                              const BodyOutlines&);
 template Frame build_frame<3>(const FrameSettings&, const SimState<3>&, const PressureRange&,
-                              const BodyOutlines&, std::span<const Real>);
+                              const BodyOutlines&, std::span<const Real>,
+                              const BodyOutlines&);
 template double color_value<2>(ColorBy, const Particles<2>&, Index, std::span<const Real>);
 template double color_value<3>(ColorBy, const Particles<3>&, Index, std::span<const Real>);
 template PressureRange auto_color_range<2>(ColorBy, const Particles<2>&, std::span<const Real>, int);

@@ -31,6 +31,8 @@ struct FrameSettings {
     // walls drawn from the scene's geometry (2D): the dummy layers' extent as grey rectangles,
     // [x0, y0, x1, y1] [m]; empty: wall particles are drawn as discs
     std::vector<std::array<float, 4>> wall_rects;
+    // walls that are not rectangles (a slope), as filled grey polygons [m]
+    std::vector<std::vector<std::array<float, 2>>> wall_polygons;
     bool surface_line = false;  // the free surface as a line (render.free_surface_line)
 };
 
@@ -90,7 +92,8 @@ using BodyOutlines = std::vector<std::vector<std::array<float, 2>>>;
 /// body with the colour of its id.
 template <int D>
 Frame build_frame(const FrameSettings& settings, const SimState<D>& s, const PressureRange& range,
-                  const BodyOutlines& bodies = {}, std::span<const Real> density = {});
+                  const BodyOutlines& bodies = {}, std::span<const Real> density = {},
+                  const BodyOutlines& moving_walls = {});
 
 inline constexpr Rgba kWallColor{150, 150, 150, 255};
 inline constexpr Rgba kSolidColor{90, 90, 90, 255};

@@ -80,6 +80,47 @@ void seed_block(Particles<D>& pa, const Vec<D>& lo, const Vec<D>& hi, Real d0, R
     }
 }
 
+template <int D>
+Real slope_height(const Vec<D>& x, Real toe_x, Real base_y, Real angle_rad) {
+    // unit normal (-sin b, cos b) of the line through (toe_x, base_y)
+    return -(x[0] - toe_x) * std::sin(angle_rad) + (x[1] - base_y) * std::cos(angle_rad);
+}
+
+template <int D>
+bool slope_allows_fluid(const Vec<D>& x, const Vec<D>& lo, const Vec<D>& hi, Real toe_x,
+                        Real angle_rad, Real d0) {
+    if (x[0] < lo[0] || x[0] > hi[0]) return true;
+    return slope_height<D>(x, toe_x, lo[1], angle_rad) >= 0.5 * d0 * (1.0 - 1e-9);
+}
+
+template <int D>
+void seed_slope(Particles<D>& pa, const Vec<D>& lo, const Vec<D>& hi, Real toe_x, Real angle_rad,
+                Real d0, int layers, Real rho0, std::int32_t wall_id) {
+    Eigen::Matrix<int, D, 1> cnt;
+    for (int d = 0; d < D; ++d) cnt[d] = std::max(1, static_cast<int>(std::lround((hi[d] - lo[d]) / d0)));
+    const Real m = rho0 * std::pow(d0, D);
+    Vec<D> n = Vec<D>::Zero();
+    n[0] = -std::sin(angle_rad);
+    n[1] = std::cos(angle_rad);
+    Eigen::Matrix<int, D, 1> idx = Eigen::Matrix<int, D, 1>::Zero();
+    while (true) {
+        Vec<D> x;
+        for (int d = 0; d < D; ++d) x[d] = lo[d] + (idx[d] + 0.5) * d0;
+        const Real h = slope_height<D>(x, toe_x, lo[1], angle_rad);
+        // on the line counts as wall (a node there is d0 / sqrt 2 from the next fluid node at 45°)
+        if (h <= 1e-9 * d0 && h > -layers * d0) pa.add(x, Vec<D>::Zero(), m, rho0, Kind::Wall, wall_id, n);
+        int d = 0;
+        while (d < D && ++idx[d] == cnt[d]) idx[d++] = 0;
+        if (d == D) break;
+    }
+}
+
+template void seed_slope<2>(Particles<2>&, const Vec<2>&, const Vec<2>&, Real, Real, Real, int, Real, std::int32_t);
+template void seed_slope<3>(Particles<3>&, const Vec<3>&, const Vec<3>&, Real, Real, Real, int, Real, std::int32_t);
+template Real slope_height<2>(const Vec<2>&, Real, Real, Real);
+template Real slope_height<3>(const Vec<3>&, Real, Real, Real);
+template bool slope_allows_fluid<2>(const Vec<2>&, const Vec<2>&, const Vec<2>&, Real, Real, Real);
+template bool slope_allows_fluid<3>(const Vec<3>&, const Vec<3>&, const Vec<3>&, Real, Real, Real);
 template void seed_tank<2>(Particles<2>&, const Vec<2>&, const Vec<2>&, Real, int, Real, std::int32_t);
 template void seed_tank<3>(Particles<3>&, const Vec<3>&, const Vec<3>&, Real, int, Real, std::int32_t);
 template void seed_block<2>(Particles<2>&, const Vec<2>&, const Vec<2>&, Real, Real, std::int32_t);

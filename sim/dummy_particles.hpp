@@ -20,4 +20,23 @@ template <int D>
 void seed_block(Particles<D>& pa, const Vec<D>& lo, const Vec<D>& hi, Real d0, Real rho0,
                 std::int32_t wall_id);
 
+/// A plane beach (the paper's 45 degree slope, section 3.1): the line through (toe_x, lo[1])
+/// rising at `angle_rad` towards +x, in the box [lo, hi]. The lattice nodes lo + (k + 1/2) d0
+/// of the box that lie on or below the line, up to `layers` d0 deep, become dummies with the
+/// line's unit normal. On the fluid's own lattice this keeps the lattice whole: a node is fluid
+/// or wall, never both (slope_allows_fluid()).
+template <int D>
+void seed_slope(Particles<D>& pa, const Vec<D>& lo, const Vec<D>& hi, Real toe_x, Real angle_rad,
+                Real d0, int layers, Real rho0, std::int32_t wall_id);
+
+/// Height of x above the slope's line, measured along its normal [m] (negative below).
+template <int D>
+Real slope_height(const Vec<D>& x, Real toe_x, Real base_y, Real angle_rad);
+
+/// A fluid node may be at x (inside the slope's x range) only this far above the line: d0/2, so
+/// that on any other lattice no fluid node comes closer than that to the slope's dummies.
+template <int D>
+bool slope_allows_fluid(const Vec<D>& x, const Vec<D>& lo, const Vec<D>& hi, Real toe_x,
+                        Real angle_rad, Real d0);
+
 }  // namespace isph

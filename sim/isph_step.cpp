@@ -207,6 +207,17 @@ StepReport advance(const Params<D>& prm, SimState<D>& s, StepWorkspace<D>& ws, R
     // up, and the run stops with the diagnosis)
     const Real dt = land_on(s.time, prm.dt_fixed > 0 ? prm.dt_fixed : dt_stable, t_next);
     rep.dt = dt;
+    const Real t_new =
+        s.time + dt == t_next || t_next - (s.time + dt) < 1e-12 * t_next ? t_next : s.time + dt;
+
+    // 3b. moving walls (the wave paddle): over the step they move with the mean velocity
+    // (X(t + dt) - X(t)) / dt, the velocity the wall condition and the PPE ask the fluid beside
+    // them to have, so that wall and fluid move by the same distance
+    for (const MovingWall<D>& w : prm.moving_walls) {
+        const Vec<D> u_w = ((w.trajectory.displacement(t_new) - w.trajectory.displacement(s.time)) /
+                            dt) * w.direction;
+        for (Index i : w.particles) pa.u[i] = u_w;
+    }
 
     // 4. predictor, eq. (2.15): u* = u^n + dt (nu lap u + g); walls keep their velocity; body
     // particles feel the gravity of body_gravity()
@@ -357,9 +368,14 @@ StepReport advance(const Params<D>& prm, SimState<D>& s, StepWorkspace<D>& ws, R
         if (prm.shifting.enabled) pa.x[i] += ws.shift[i];
     });
     if (!prm.bodies.empty()) rep.pushed_out = keep_fluid_out_of_bodies<D>(prm, s.bodies, pa);
+    // moving walls on their trajectory at t + dt (exactly, not by summing steps)
+    for (const MovingWall<D>& w : prm.moving_walls) {
+        const Vec<D> shift = w.trajectory.displacement(t_new) * w.direction;
+        for (std::size_t k = 0; k < w.particles.size(); ++k) pa.x[w.particles[k]] = w.x0[k] + shift;
+    }
     rep.times.shifting = since(t0);
 
-    s.time = s.time + dt == t_next || t_next - (s.time + dt) < 1e-12 * t_next ? t_next : s.time + dt;
+    s.time = t_new;
     ++s.step;
     s.dt_prev = dt;
     rep.u_max = u_max;

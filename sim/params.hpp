@@ -9,6 +9,7 @@
 #include "kernel_quintic.hpp"
 #include "ppe_solver.hpp"
 #include "types.hpp"
+#include "wave_paddle.hpp"
 
 namespace isph {
 
@@ -43,6 +44,18 @@ struct CollisionParams {
     bool enabled = true;
     Real distance = 0.7;     // as a multiple of d0
     Real restitution = 0.2;  // e: 0 perfectly inelastic, 1 elastic
+};
+
+/// A dummy-particle wall that follows a prescribed trajectory (the wave paddle, section 3.1): its
+/// particles sit at x0 + X(t) e and move with dX/dt e, which the wall rule and the PPE take as
+/// the wall's velocity.
+template <int D>
+struct MovingWall {
+    std::int32_t wall_id = -1;      // index in the scene's walls
+    std::vector<Index> particles;   // its Kind::Wall particles, in index order
+    std::vector<Vec<D>> x0;         // their positions at X = 0 [m]
+    Vec<D> direction = Vec<D>::UnitX();
+    PaddleTrajectory trajectory;
 };
 
 template <int D>
@@ -89,6 +102,7 @@ struct Params {
     Vec<D> domain_min = Vec<D>::Zero(), domain_max = Vec<D>::Zero();  // fluid must stay inside
 
     std::vector<BodyModel<D>> bodies;  // rigid bodies (section 2.3); empty: no body stage
+    std::vector<MovingWall<D>> moving_walls;  // empty: every wall stands still
 };
 
 }  // namespace isph

@@ -130,6 +130,28 @@ std::optional<Real> surge_front(const Particles<D>& pa, Real d0) {
 }
 
 template <int D>
+std::optional<Real> run_up_height(const Particles<D>& pa, Real x_from, Real d0) {
+    // the fluid beyond the toe, and within reach of it (the neighbour count needs them)
+    std::vector<Index> near;
+    for (std::size_t i = 0; i < pa.size(); ++i)
+        if (pa.kind[i] == Kind::Fluid && pa.x[i][0] >= x_from - 2.0 * d0)
+            near.push_back(static_cast<Index>(i));
+    if (near.empty()) return std::nullopt;
+    const FluidCells<D> g = bin_fluid(pa, near, 1.5 * d0);
+    std::vector<Index> beyond;
+    for (Index i : near)
+        if (pa.x[i][0] >= x_from) beyond.push_back(i);
+    // highest first; ties in index order
+    std::sort(beyond.begin(), beyond.end(), [&](Index a, Index b) {
+        return pa.x[a][1] != pa.x[b][1] ? pa.x[a][1] > pa.x[b][1] : a < b;
+    });
+    for (Index i : beyond)
+        if (count_fluid_neighbours(pa, g, i, 1.5 * d0, kFrontMinNeighbours) >= kFrontMinNeighbours)
+            return pa.x[i][1] + 0.5 * d0;
+    return std::nullopt;
+}
+
+template <int D>
 Real kinetic_energy(const Particles<D>& pa) {
     Real e = 0;  // serial, particle order: the same bits at any thread count
     for (std::size_t i = 0; i < pa.size(); ++i)
@@ -155,6 +177,8 @@ template std::optional<Real> pressure_at<3>(const Particles<3>&, const Vec<3>&,
                                             const QuinticKernel<3>&);
 template std::optional<Real> surface_height<2>(const Particles<2>&, Real, Real);
 template std::optional<Real> surface_height<3>(const Particles<3>&, Real, Real);
+template std::optional<Real> run_up_height<2>(const Particles<2>&, Real, Real);
+template std::optional<Real> run_up_height<3>(const Particles<3>&, Real, Real);
 template std::optional<Real> surge_front<2>(const Particles<2>&, Real);
 template std::optional<Real> surge_front<3>(const Particles<3>&, Real);
 

@@ -31,6 +31,13 @@ std::optional<Real> surge_front(const Particles<D>& pa, Real d0);
 
 inline constexpr int kFrontMinNeighbours = 3;
 
+/// Highest point the connected fluid reaches beyond x = `x_from` (a beach's toe) [m]: the largest
+/// centre y of the fluid particles with x_i >= x_from and at least kFrontMinNeighbours other
+/// fluid particles within 1.5 d0 (spray ignored), plus d0/2. The run-up is this minus the
+/// still-water level. Empty when no fluid particle qualifies.
+template <int D>
+std::optional<Real> run_up_height(const Particles<D>& pa, Real x_from, Real d0);
+
 /// Kinetic energy of the fluid, sum_i m_i |u_i|^2 / 2 [J; in 2D J per metre of span].
 template <int D>
 Real kinetic_energy(const Particles<D>& pa);

@@ -1,6 +1,7 @@
 #include "scene/scene_builder.hpp"
 
 #include <cmath>
+#include <numbers>
 
 #include "dummy_particles.hpp"
 #include "rigid_body.hpp"
@@ -44,6 +45,15 @@ ResolvedMethod resolve_method(const MethodSpec& m, int dimension) {
         r.collision = CollisionParams{m.collision->enabled, m.collision->distance,
                                       m.collision->restitution};
     return r;
+}
+
+SolitaryWave solitary_wave(const SceneSpec& spec) {
+    SolitaryWave w;
+    w.d = spec.wave.depth;
+    w.H = spec.wave.H_over_d * spec.wave.depth;
+    w.g = std::sqrt(spec.physics.g[0] * spec.physics.g[0] + spec.physics.g[1] * spec.physics.g[1] +
+                    spec.physics.g[2] * spec.physics.g[2]);
+    return w;
 }
 
 template <int D>
@@ -106,8 +116,11 @@ SimState<D> make_initial_state(const SceneSpec& spec, Params<D>& prm) {
     const Real gmag = prm.g.norm();
     auto in_block = [&](const Vec<D>& x) {
         for (const WallSpec& w : spec.walls) {
-            if (w.type != "box") continue;
             const Vec<D> lo = to_vec<D>(w.box.min), hi = to_vec<D>(w.box.max);
+            if (w.type == "slope" &&
+                !slope_allows_fluid<D>(x, lo, hi, w.toe_x, w.angle * std::numbers::pi / 180.0, d0))
+                return true;
+            if (w.type != "box") continue;
             if ((x.array() > lo.array()).all() && (x.array() < hi.array()).all()) return true;
         }
         return false;
@@ -144,8 +157,25 @@ SimState<D> make_initial_state(const SceneSpec& spec, Params<D>& prm) {
     for (std::size_t w = 0; w < spec.walls.size(); ++w) {
         const WallSpec& ws = spec.walls[w];
         const Vec<D> lo = to_vec<D>(ws.box.min), hi = to_vec<D>(ws.box.max);
+        const std::size_t first = pa.size();
         if (ws.type == "tank") seed_tank<D>(pa, lo, hi, d0, layers, prm.rho0, static_cast<int>(w));
+        else if (ws.type == "slope")
+            seed_slope<D>(pa, lo, hi, ws.toe_x, ws.angle * std::numbers::pi / 180.0, d0, layers, prm.rho0,
+                          static_cast<int>(w));
         else seed_block<D>(pa, lo, hi, d0, prm.rho0, static_cast<int>(w));
+        if (ws.motion == "wave_paddle") {
+            // Goring's paddle along x, tabulated past the run's end (at rest after T_G anyway)
+            MovingWall<D> mw;
+            mw.wall_id = static_cast<std::int32_t>(w);
+            for (std::size_t i = first; i < pa.size(); ++i) {
+                mw.particles.push_back(static_cast<Index>(i));
+                mw.x0.push_back(pa.x[i]);
+            }
+            const SolitaryWave wave = solitary_wave(spec);
+            const Real span = std::max<Real>(prm.t_end, 2.0 * wave.duration());
+            mw.trajectory = PaddleTrajectory(wave, span, std::max(20000, static_cast<int>(span / 1e-4)));
+            prm.moving_walls.push_back(std::move(mw));
+        }
     }
     // bodies on their own lattice min + (k + 1/2) d0, last in the particle order
     const Real gy = prm.g.norm();

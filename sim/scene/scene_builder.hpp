@@ -23,6 +23,9 @@ ResolvedMethod resolve_method(const MethodSpec& m, int dimension);
 template <int D>
 Params<D> make_params(const SceneSpec& spec);
 
+/// The solitary wave of the scene's `wave` section (g from physics.g).
+SolitaryWave solitary_wave(const SceneSpec& spec);
+
 /// The state at t = 0: fluid, walls, then the bodies' particles. Completes prm.bodies (which
 /// particles each body has, their offsets and the inertia), so call it once per Params.
 template <int D>

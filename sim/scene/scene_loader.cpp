@@ -20,15 +20,18 @@ using nlohmann::json;
 namespace {
 
 // names accepted by string-valued options; the one place to extend when a method or solver is added
-const std::vector<std::string> kWallTypes = {"tank", "box"};
+const std::vector<std::string> kWallTypes = {"tank", "box", "slope"};
+const std::vector<std::string> kWallMotions = {"fixed", "wave_paddle"};
 const std::vector<std::string> kBodyMotions = {"free", "vertical", "prescribed"};
 const std::vector<std::string> kPresets = {"stabilised", "paper"};
 const std::vector<std::string> kWallPressureRules = {"mirror_neumann", "ppe_unknowns"};
 const std::vector<std::string> kPressureGradients = {"corrected_difference", "symmetric"};
 const std::vector<std::string> kFreeSurfaceCriteria = {"div_r", "density"};
 const std::vector<std::string> kSolverTypes = {"jacobi-pcg", "ic-pcg", "amg-pcg", "cholmod"};
-const std::vector<std::string> kProbeTypes = {"pressure", "surface_height", "front",
-                                               "kinetic_energy", "potential_energy"};
+const std::vector<std::string> kProbeTypes = {"pressure",         "surface_height", "front",
+                                               "kinetic_energy",   "potential_energy",
+                                               "wave_gauge",       "run_up",
+                                               "surface_profile"};
 const std::vector<std::string> kColormaps = {"viridis", "cividis", "jet"};
 const std::vector<std::string> kColorBy = {"pressure", "velocity", "density", "body"};
 
@@ -137,6 +140,13 @@ WallSpec read_wall(JsonReader& r, const SceneSpec& s) {
     WallSpec w;
     w.type = r.string_or("type", w.type, kWallTypes);
     w.box = read_box(r, s.dimension);
+    if (w.type == "slope") {
+        w.toe_x = r.number("toe_x", NumberRange::closed(w.box.min[0], w.box.max[0]));
+        w.angle = r.number("angle", NumberRange::open(0.0, 90.0));
+    }
+    w.motion = r.string_or("motion", w.motion, kWallMotions);
+    if (w.motion != "fixed" && w.type != "box")
+        r.fail_expected("motion", "\"fixed\" for a " + w.type + " wall (only a \"box\" moves)");
     r.finish();
     check_inside(r, "min", w.box.min, s.domain, s.dimension, "a corner");
     check_inside(r, "max", w.box.max, s.domain, s.dimension, "a corner");
@@ -189,7 +199,7 @@ BodySpec read_body(JsonReader& r, const SceneSpec& s, const std::vector<BodySpec
     for (std::size_t w = 0; w < s.walls.size(); ++w) {
         const WallSpec& ws = s.walls[w];
         bool bad = false;
-        if (ws.type == "box") {
+        if (ws.type == "box" || ws.type == "slope") {
             bad = boxes_overlap(b.box, ws.box, dim);
         } else {
             // a body within the tank's footprint must lie inside it, above its floor
@@ -209,6 +219,17 @@ BodySpec read_body(JsonReader& r, const SceneSpec& s, const std::vector<BodySpec
     }
     r.finish();
     return b;
+}
+
+WaveSpec read_wave(JsonReader& r) {
+    WaveSpec w;
+    w.present = true;
+    w.theory = r.string_or("theory", w.theory, {"solitary"});
+    // 0.78: the highest solitary wave (McCowan's limit); the paper runs 0.1-0.7
+    w.H_over_d = r.number("H_over_d", NumberRange::open_closed(0.0, 0.78));
+    w.depth = r.number("depth", NumberRange::positive());
+    r.finish();
+    return w;
 }
 
 PhysicsSpec read_physics(JsonReader& r, int dim) {
@@ -333,11 +354,29 @@ std::vector<ProbeSpec> read_probes(std::vector<JsonReader> readers, const SceneS
         if (p.type == "pressure") {
             p.at = r.vector("at", s.dimension);
             check_inside(r, "at", p.at, s.domain, s.dimension, "a point");
-        } else if (p.type == "surface_height") {
-            p.x = r.number("x");
-            if (p.x < s.domain.min[0] || p.x > s.domain.max[0]) {
-                r.fail_expected("x", "a number in [" + format_number(s.domain.min[0]) + ", " +
-                                         format_number(s.domain.max[0]) + "] (the domain in x)");
+        } else if (p.type == "surface_height" || p.type == "wave_gauge" || p.type == "run_up") {
+            const NumberRange in_x = NumberRange::closed(s.domain.min[0], s.domain.max[0]);
+            p.x = r.number("x", in_x);
+            if (p.type != "surface_height")
+                p.level = r.number("level", NumberRange::closed(s.domain.min[1], s.domain.max[1]));
+        } else if (p.type == "surface_profile") {
+            const NumberRange in_x = NumberRange::closed(s.domain.min[0], s.domain.max[0]);
+            p.x_min = r.number("x_min", in_x);
+            p.x_max = r.number("x_max", in_x);
+            if (!(p.x_max > p.x_min)) r.fail_expected("x_max", "a number > x_min");
+            p.dx = r.number("dx", NumberRange::positive());
+            if ((p.x_max - p.x_min) / p.dx > 1e6)
+                r.fail_expected("dx", "at most 1e6 gauges over [x_min, x_max]");
+            p.level = r.number("level", NumberRange::closed(s.domain.min[1], s.domain.max[1]));
+            JsonValue times = r.get("times", "a non-empty array of ascending times [s]");
+            const json& v = times.json();
+            if (!v.is_array() || v.empty()) times.fail_expected("a non-empty array of ascending times [s]");
+            for (std::size_t k = 0; k < v.size(); ++k) {
+                const double t = v[k].is_number() ? v[k].get<double>() : -1.0;
+                if (!v[k].is_number() || !(t > 0) || (k > 0 && !(t > p.times.back())))
+                    times.fail_expected("ascending times > 0 [s] (entry " + std::to_string(k) +
+                                        " is " + v[k].dump() + ")");
+                p.times.push_back(t);
             }
         }
         r.finish();
@@ -455,6 +494,16 @@ SceneSpec read_scene(const json& doc, const std::string& source) {
         top.has("bodies") ? top.objects("fluid") : top.objects("fluid", /*allow_empty=*/false);
     for (JsonReader& r : fluid) s.fluid.push_back(read_fluid(r, s));
     for (JsonReader& r : top.objects_or_empty("walls")) s.walls.push_back(read_wall(r, s));
+    // a wave needs its paddle and a paddle its wave
+    if (std::optional<JsonReader> r = top.optional_object("wave")) s.wave = read_wave(*r);
+    int paddles = 0;
+    for (const WallSpec& w : s.walls) paddles += w.motion == "wave_paddle";
+    if (s.wave.present && paddles == 0)
+        top.fail_expected("wave", "a scene with a wall of motion \"wave_paddle\" (the wave's "
+                                  "paddle), found none in /walls");
+    if (!s.wave.present && paddles > 0)
+        top.fail_expected("wave", "an object {\"H_over_d\", \"depth\"}: /walls has a "
+                                  "\"wave_paddle\" wall, which needs the wave it makes");
     for (JsonReader& r : top.objects_or_empty("bodies")) s.bodies.push_back(read_body(r, s, s.bodies));
     if (std::optional<JsonReader> r = top.optional_object("physics")) {
         s.physics = read_physics(*r, dim);

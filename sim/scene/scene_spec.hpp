@@ -23,8 +23,20 @@ struct FluidRegionSpec {
 
 struct WallSpec {
     std::string type = "tank";   // "tank": floor + side walls around [min,max], open top;
-                                 // "box": a solid block of dummy particles filling [min,max]
+                                 // "box": a solid block of dummy particles filling [min,max];
+                                 // "slope": a plane beach in [min,max] rising from toe_x
     BoxSpec box;
+    double toe_x = 0.0;          // slope: where it leaves the box's bottom [m]
+    double angle = 45.0;         // slope: rise towards +x [degrees], in (0, 90)
+    std::string motion = "fixed";  // "fixed" | "wave_paddle" (box: moves along x by /wave)
+};
+
+/// `wave`: the wave a "wave_paddle" wall makes (Goring's solitary-wave paddle, wave_paddle.hpp).
+struct WaveSpec {
+    bool present = false;
+    std::string theory = "solitary";
+    double H_over_d = 0.0;       // crest height / still depth [-]
+    double depth = 0.0;          // still-water depth d [m]
 };
 
 struct BodySpec {
@@ -93,10 +105,16 @@ struct SolverSpec {
 };
 
 struct ProbeSpec {
-    std::string type;              // "pressure" | "surface_height" | "front"
+    std::string type;              // "pressure" | "surface_height" | "front" | "kinetic_energy" |
+                                   // "potential_energy" (at output times); "wave_gauge" |
+                                   // "run_up" (every step, gauges.csv); "surface_profile"
     std::string name;
     Vec3d at{0, 0, 0};             // pressure: sampling point [m]
-    double x = 0.0;                // surface_height: gauge position [m]
+    double x = 0.0;                // surface_height, wave_gauge: gauge position; run_up: the
+                                   // beach's toe (fluid beyond it counts) [m]
+    double level = 0.0;            // wave_gauge, run_up: still-water level, eta = y - level [m]
+    double x_min = 0.0, x_max = 0.0, dx = 0.0;  // surface_profile: the gauges [m]
+    std::vector<double> times;     // surface_profile: when [s] (the run lands on each)
 };
 
 struct RenderSpec {
@@ -144,6 +162,7 @@ struct SceneSpec {
     double d0 = 0.0;               // initial particle spacing [m] (required, > 0)
     std::vector<FluidRegionSpec> fluid;
     std::vector<WallSpec> walls;
+    WaveSpec wave;
     std::vector<BodySpec> bodies;
     PhysicsSpec physics;
     MethodSpec method;

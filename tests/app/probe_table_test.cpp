@@ -10,10 +10,19 @@
 namespace isph {
 namespace {
 
+ProbeSpec probe(const std::string& type, const std::string& name, const Vec3d& at, double x) {
+    ProbeSpec p;
+    p.type = type;
+    p.name = name;
+    p.at = at;
+    p.x = x;
+    return p;
+}
+
 std::vector<ProbeSpec> three_probes() {
-    ProbeSpec p{"pressure", "p_far", {5.0, 5.0, 0.0}, 0.0};
-    ProbeSpec h{"surface_height", "h", {0, 0, 0}, 0.0};
-    ProbeSpec f{"front", "front", {0, 0, 0}, 0.0};
+    ProbeSpec p = probe("pressure", "p_far", {5.0, 5.0, 0.0}, 0.0);
+    ProbeSpec h = probe("surface_height", "h", {0, 0, 0}, 0.0);
+    ProbeSpec f = probe("front", "front", {0, 0, 0}, 0.0);
     return {p, h, f};
 }
 
@@ -54,11 +63,11 @@ TEST(ProbeTable, SamplesMatchTheProbeFunctions) {
     const Params<2> prm = params();
     Particles<2> pa = column();
     for (std::size_t i = 0; i < pa.size(); ++i) pa.p[i] = 100.0 * static_cast<double>(i);
-    const ProbeSpec p{"pressure", "p", {0.1, 0.1, 0.0}, 0.0};
+    const ProbeSpec p = probe("pressure", "p", {0.1, 0.1, 0.0}, 0.0);
     EXPECT_EQ(sample_probe<2>(p, prm, pa), pressure_at<2>(pa, Vec<2>(0.1, 0.1), prm.kernel));
-    const ProbeSpec h{"surface_height", "h", {0, 0, 0}, 0.1875};
+    const ProbeSpec h = probe("surface_height", "h", {0, 0, 0}, 0.1875);
     EXPECT_EQ(sample_probe<2>(h, prm, pa), surface_height<2>(pa, 0.1875, prm.d0));
-    const ProbeSpec f{"front", "f", {0, 0, 0}, 0.0};
+    const ProbeSpec f = probe("front", "f", {0, 0, 0}, 0.0);
     EXPECT_EQ(sample_probe<2>(f, prm, pa), surge_front<2>(pa, prm.d0));
     EXPECT_EQ(probe_unit(p), "Pa");
     EXPECT_EQ(probe_unit(h), "m");
