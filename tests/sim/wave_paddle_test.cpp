@@ -102,18 +102,51 @@ TEST(WavePaddle, PaddleMovesWithTheDepthAveragedVelocityOfTheWave) {
     }
 }
 
-// scenes/wave_paddle.json shortened to a 3 m tank (beach from 2.7 m) at d0 = 0.02 m
+// scenes/wave_paddle.json shortened to a 2 m tank (beach from 1.7 m) at d0 = 0.02 m
 std::vector<std::string> short_tank(double hd) {
     return {"d0=0.02",
             "wave.H_over_d=" + std::to_string(hd),
-            "domain.max=[3.3, 1.6]",
-            "fluid.0.box.max=[3.0, 0.3]",
-            "walls.0.max=[3.0, 1.2]",
-            "walls.1.min=[2.7, 0.0]",
-            "walls.1.max=[3.0, 1.0]",
-            "walls.1.toe_x=2.7",
+            "domain.max=[2.3, 1.6]",
+            "fluid.0.box.max=[2.0, 0.3]",
+            "walls.0.max=[2.0, 1.2]",
+            "walls.1.min=[1.7, 0.0]",
+            "walls.1.max=[2.0, 1.0]",
+            "walls.1.toe_x=1.7",
             "probes=[]",
             "figure.times=[1.0]"};
+}
+
+// the 45-degree beach on the fluid's lattice: every node is fluid or wall, never both (no two
+// particles closer than d0 near the beach), no fluid below the line, every slope dummy carries
+// the line's normal and lies within the dummy layers' depth
+TEST(WavePaddle, BeachKeepsTheLatticeWhole) {
+    test::Run2 run("wave_paddle.json", short_tank(0.4));
+    const Particles<2>& pa = run.s.particles;
+    const double d0 = run.prm.d0, s2 = std::sqrt(0.5);
+    const int layers = 4;  // ceil(3 h / d0) at h = 1.3 d0
+    std::vector<std::size_t> near;
+    int slope = 0;
+    for (std::size_t i = 0; i < pa.size(); ++i) {
+        const double above = -(pa.x[i][0] - 1.7) * s2 + pa.x[i][1] * s2;  // height over the line
+        if (pa.kind[i] == Kind::Wall && pa.body[i] == 1) {
+            ++slope;
+            EXPECT_NEAR(pa.n_wall[i][0], -s2, 1e-15);
+            EXPECT_NEAR(pa.n_wall[i][1], s2, 1e-15);
+            EXPECT_LE(above, 1e-9 * d0);
+            EXPECT_GT(above, -layers * d0);
+        }
+        if (pa.kind[i] == Kind::Fluid && pa.x[i][0] > 1.7) {
+            EXPECT_GE(above, 0.5 * d0) << i;
+        }
+        if (pa.x[i][0] > 1.5) near.push_back(i);
+    }
+    EXPECT_GT(slope, 0);
+    double closest = 1e300;
+    for (std::size_t a = 0; a < near.size(); ++a)
+        for (std::size_t b = a + 1; b < near.size(); ++b)
+            if (pa.kind[near[a]] != Kind::Wall || pa.kind[near[b]] != Kind::Wall)
+                closest = std::min(closest, (pa.x[near[a]] - pa.x[near[b]]).norm());
+    EXPECT_GE(closest, d0 * (1 - 1e-9));
 }
 
 // the highest wave, the fastest paddle (0.92 m/s at the crest): through the whole stroke the

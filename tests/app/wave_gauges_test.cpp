@@ -1,0 +1,84 @@
+// Wave gauges (app/wave_gauges.hpp): the crest refinement, and a coarse solitary wave from the
+// piston paddle end to end (isph-render on scenes/wave_paddle.json, run.json's "wave").
+#include "app/wave_gauges.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "app_test_util.hpp"
+
+namespace isph {
+namespace {
+
+// samples of a parabola at uneven times: the refined crest is its vertex, to round-off
+TEST(WaveGauges, CrestOfAParabolaIsItsVertex) {
+    std::vector<double> t;
+    std::vector<std::optional<double>> v;
+    for (double s = 0; s <= 1.0; s += 0.013 + 0.004 * std::sin(40 * s)) {
+        t.push_back(s);
+        v.push_back(0.12 - 3.0 * (s - 0.4321) * (s - 0.4321));
+    }
+    const std::optional<Crest> c = crest_of(t, v);
+    ASSERT_TRUE(c.has_value());
+    EXPECT_NEAR(c->time, 0.4321, 1e-12);
+    EXPECT_NEAR(c->eta, 0.12, 1e-12);
+    // a sech^2 crest sampled every 5 ms: amplitude to 1e-4 H, time to 1 ms
+    t.clear();
+    v.clear();
+    for (double s = 0; s <= 4.0; s += 0.005) {
+        t.push_back(s);
+        v.push_back(0.09 / std::pow(std::cosh(2.5 * (s - 2.0013)), 2));
+    }
+    const std::optional<Crest> d = crest_of(t, v);
+    EXPECT_NEAR(d->eta, 0.09, 1e-4 * 0.09);
+    EXPECT_NEAR(d->time, 2.0013, 1e-3);
+    // gaps (no fluid at the gauge) are skipped, an empty record has no crest
+    EXPECT_FALSE(crest_of({0.0, 1.0}, {std::nullopt, std::nullopt}).has_value());
+}
+
+// H/d = 0.3 in a 5 m tank at d0 = 0.02 m (15 particles over the depth, 3750 fluid particles):
+// crest at 3 m within the 5% of H (asked at d0 = 0.01 m; measured here 2.5% low) and
+// celerity from 1 to 3 m within 3% of sqrt(g (d + H)) (measured -1.7%). Also: the crest reaches
+// each gauge later than the one before, and gauges.csv has a row a step.
+TEST(WaveGauges, CoarseSolitaryWaveHasItsHeightAndCelerity) {
+    const auto dir = testing::fresh_dir("wave_gauges_coarse");
+    const std::string scene = std::string(ISPH_SOURCE_DIR) + "/scenes/wave_paddle.json";
+    const std::string args =
+        testing::quoted(scene) + " --out " + testing::quoted(dir.string()) +
+        " --quiet --set d0=0.02 --set wave.H_over_d=0.3 --set time.end=3.2"
+        " --set 'domain.max=[5.3, 1.6]' --set 'fluid.0.box.max=[5.0, 0.3]'"
+        " --set 'walls.0.max=[5.0, 1.2]' --set 'walls.1.min=[4.7, 0.0]'"
+        " --set 'walls.1.max=[5.0, 1.0]' --set walls.1.toe_x=4.7"
+        " --set 'probes=[{\"type\":\"wave_gauge\",\"name\":\"g1\",\"x\":1.0,\"level\":0.3},"
+        "{\"type\":\"wave_gauge\",\"name\":\"g2\",\"x\":2.0,\"level\":0.3},"
+        "{\"type\":\"wave_gauge\",\"name\":\"g3\",\"x\":3.0,\"level\":0.3}]'"
+        " --set 'figure.times=[1.0]' --set output.frames=false --set output.video=false";
+    const testing::CommandResult r = testing::run_isph(dir, args);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const nlohmann::json run = nlohmann::json::parse(testing::read_text(dir / "run.json"));
+    const nlohmann::json& w = run.at("wave");
+    const double H = w.at("theory").at("H"), c = w.at("theory").at("celerity");
+    EXPECT_NEAR(H, 0.09, 1e-12);
+    ASSERT_EQ(w.at("gauges").size(), 3u);
+    double t_prev = 0;
+    for (const auto& g : w.at("gauges")) {
+        ASSERT_TRUE(g.contains("crest_time")) << g.dump();
+        EXPECT_GT(g.at("crest_time").get<double>(), t_prev) << g.dump();
+        t_prev = g.at("crest_time");
+    }
+    const double crest3 = w.at("gauges").at(2).at("crest_eta");
+    EXPECT_NEAR(crest3, H, 0.05 * H);
+    const double t1 = w.at("gauges").at(0).at("crest_time"), t3 = w.at("gauges").at(2).at("crest_time");
+    EXPECT_NEAR(2.0 / (t3 - t1), c, 0.03 * c);
+    std::printf("[ wave     ] H/d 0.3, d0 0.02: crest at 3 m %.4f m (%.1f%% of H), celerity 1-3 m %.3f m/s (%+.1f%%)\n",
+                crest3, 100 * crest3 / H, 2.0 / (t3 - t1), 100 * (2.0 / (t3 - t1) - c) / c);
+    // the gauges file has a row a step (plus t = 0)
+    const std::string csv = testing::read_text(dir / "gauges.csv");
+    EXPECT_EQ(static_cast<long long>(std::count(csv.begin(), csv.end(), '\n')),
+              run.at("steps").get<long long>() + 2);
+}
+
+}  // namespace
+}  // namespace isph
