@@ -150,6 +150,7 @@ void prepare_output(const OutputLayout& out, const std::string& scene_name) {
     for (const std::string& f : {out.pvd(), out.probes_csv(), out.run_json(),
                                  out.video_file(scene_name), (out.root / "gauges.csv").string()})
         fs::remove(f, ec);
+    remove_numbered(out.root, std::regex(R"(profile_[A-Za-z0-9_-]+\.csv)"));
     if (out.frames) make_dir(out.frames_dir());
     if (out.particles) make_dir(out.particles_dir());
     if (fs::is_directory(out.frames_dir(), ec))
@@ -308,12 +309,16 @@ class Driver {
             for (std::size_t k = first; k < times_.size(); ++k) {
                 // advance() lands exactly on the output time
                 while (state_.time < times_[k]) {
-                    // a surface profile's time is landed on as an output time is
-                    // (one that is an output time up to round-off is that output time: a
-                    // step of 1e-15 s between the two blows the pressure up)
-                    const double profile = gauges_.next_profile_time(state_.time);
-                    const double target =
-                        profile < times_[k] - 1e-9 * std::max(1.0, times_[k]) ? profile : times_[k];
+                    // a surface profile's time is landed on as an output time is, unless that
+                    // takes a step under 5% of the last one (before it, or from it to the
+                    // output time): then the profile is taken after the step that passes it.
+                    // A step of 1e-15 s (a profile time equal to an output time up to
+                    // round-off) blew the pressure up
+                    const double profile = gauges_.next_profile_time();
+                    const double tiny = 0.05 * state_.dt_prev;
+                    const double target = profile < times_[k] - tiny && profile > state_.time + tiny
+                                              ? profile
+                                              : times_[k];
                     const StepReport r = advance<D>(prm_, state_, ws_, target);
                     if (!gauges_.empty()) gauges_.sample<D>(state_.time, prm_, state_.particles);
                     stats_.add(r);
@@ -326,6 +331,14 @@ class Driver {
         } catch (const SimulationDiverged& e) {
             progress_.finish();
             wall_ = seconds_since(start);
+            // the gauges up to the failure (run.json's summary is made from the same samples)
+            if (!gauges_.empty()) {
+                try {
+                    gauges_.write(out_.root);
+                } catch (const render::OutputError&) {
+                    // a write error must not hide the divergence being reported
+                }
+            }
             write_run_json("diverged", e.what(), finish_after_failure());
             throw;
         }

@@ -63,24 +63,25 @@ template <int D>
 void WaveGauges::sample(double t, const Params<D>& prm, const Particles<D>& pa) {
     if (!gauge_specs_.empty()) gauges_.sample<D>(t, prm, pa);
     for (Profile& p : profiles_) {
-        const bool due = std::any_of(p.spec.times.begin(), p.spec.times.end(),
-                                     [&](double tp) { return same_time(tp, t); });
-        if (!due || (!p.times.empty() && same_time(p.times.back(), t))) continue;
-        std::vector<std::optional<double>> row;
-        for (double x : profile_x(p.spec)) {
-            const std::optional<Real> y = surface_height<D>(pa, x, prm.d0);
-            row.push_back(y ? std::optional<double>(*y - p.spec.level) : std::nullopt);
+        // every time now due, in order, at the time the run has reached (the run lands on a
+        // profile time unless that would take a step of less than 5% of the last one)
+        while (p.times.size() < p.spec.times.size() &&
+               (p.spec.times[p.times.size()] <= t || same_time(p.spec.times[p.times.size()], t))) {
+            std::vector<std::optional<double>> row;
+            for (double x : profile_x(p.spec)) {
+                const std::optional<Real> y = surface_height<D>(pa, x, prm.d0);
+                row.push_back(y ? std::optional<double>(*y - p.spec.level) : std::nullopt);
+            }
+            p.times.push_back(t);
+            p.eta.push_back(std::move(row));
         }
-        p.times.push_back(t);
-        p.eta.push_back(std::move(row));
     }
 }
 
-double WaveGauges::next_profile_time(double t) const {
+double WaveGauges::next_profile_time() const {
     double next = std::numeric_limits<double>::infinity();
     for (const Profile& p : profiles_)
-        for (double tp : p.spec.times)
-            if (tp > t && !same_time(tp, t)) next = std::min(next, tp);
+        if (p.times.size() < p.spec.times.size()) next = std::min(next, p.spec.times[p.times.size()]);
     return next;
 }
 
@@ -203,11 +204,14 @@ void WaveGauges::restore(ByteReader& r) {
         p.times.clear();
         p.eta.clear();
         const auto n = r.value<std::uint64_t>(what);
-        if (n > r.remaining()) throw CheckpointError("truncated in the wave profiles");
+        if (n > p.spec.times.size()) throw CheckpointError("more wave profiles than the scene asks for");
         for (std::uint64_t k = 0; k < n; ++k) {
             p.times.push_back(r.value<double>(what));
             const auto m = r.value<std::uint64_t>(what);
-            if (m > r.remaining()) throw CheckpointError("truncated in the wave profiles");
+            if (m != profile_x(p.spec).size() || m > r.remaining())
+                throw CheckpointError("the wave profile \"" + p.spec.name + "\" has " +
+                                      std::to_string(m) + " gauges, the scene " +
+                                      std::to_string(profile_x(p.spec).size()));
             std::vector<std::optional<double>> row;
             for (std::uint64_t i = 0; i < m; ++i) {
                 const bool has = r.value<std::uint8_t>(what) != 0;

@@ -36,11 +36,13 @@ class WaveGauges {
     explicit WaveGauges(const SceneSpec& spec);
     bool empty() const { return gauge_specs_.empty() && profiles_.empty(); }
 
-    /// After a step that ended at time t: the gauges' row, and the profiles due at t.
+    /// After a step that ended at time t: the gauges' row, and every profile time <= t not yet
+    /// taken (at t: the CSV's header gives the time it was taken at).
     template <int D>
     void sample(double t, const Params<D>& prm, const Particles<D>& pa);
-    /// The first profile time after t (+infinity when none is left): the run lands on it.
-    double next_profile_time(double t) const;
+    /// The first profile time not yet sampled (+infinity when none is left): the run lands on
+    /// it, and the sample after that step takes it.
+    double next_profile_time() const;
 
     /// gauges.csv and profile_<name>.csv in `dir`, atomically. Throws render::OutputError.
     void write(const std::filesystem::path& dir) const;

@@ -44,7 +44,8 @@ FrameSettings frame_settings(const SceneSpec& spec) {
     f.particle_radius = static_cast<float>(0.5 * 1.05 * spec.d0);
     f.d0 = static_cast<float>(spec.d0);
     f.surface_line = spec.render.free_surface_line;
-    if (spec.dimension == 2 && spec.render.walls == "geometry") {
+    f.wall_geometry = spec.dimension == 2 && spec.render.walls == "geometry" && !spec.walls.empty();
+    if (f.wall_geometry) {
         // the dummy layers: ceil(3h / d0) lattice rows outside a tank's box, or a block's box
         const double h = spec.physics.h_over_d0 * spec.d0;
         const double t = std::ceil(3.0 * h / spec.d0 - 1e-9) * spec.d0;
@@ -59,13 +60,8 @@ FrameSettings frame_settings(const SceneSpec& spec) {
                 // the region under the line from the toe, clipped to the box
                 const float toe = static_cast<float>(w.toe_x);
                 const float slope = static_cast<float>(std::tan(w.angle * 3.14159265358979323846 / 180.0));
-                const float y_end = y0 + (x1 - toe) * slope;
-                if (y_end <= y1) {
-                    f.wall_polygons.push_back({{toe, y0}, {x1, y_end}, {x1, y0}});
-                } else {
-                    const float x_top = toe + (y1 - y0) / slope;
-                    f.wall_polygons.push_back({{toe, y0}, {x_top, y1}, {x1, y1}, {x1, y0}});
-                }
+                // (the loader has checked that the line leaves the box through its right side)
+                f.wall_polygons.push_back({{toe, y0}, {x1, std::min(y1, y0 + (x1 - toe) * slope)}, {x1, y0}});
             } else {
                 f.wall_rects.push_back({x0 - tf, y0 - tf, x1 + tf, y0});  // bed
                 f.wall_rects.push_back({x0 - tf, y0, x0, y1});            // left
@@ -179,7 +175,7 @@ Frame build_frame(const FrameSettings& settings, const SimState<D>& s, const Pre
     const float r = settings.particle_radius;
     f.discs.reserve(pa.size());
     const bool outlines = D == 2 && !bodies.empty();
-    const bool wall_geometry = D == 2 && !settings.wall_rects.empty();
+    const bool wall_geometry = D == 2 && settings.wall_geometry;
     for (const auto& w : settings.wall_rects) f.rects.push_back({w[0], w[1], w[2], w[3], kWallColor});
     for (Index i : order) {
         if (wall_geometry && pa.kind[i] == Kind::Wall) continue;  // drawn as rectangles
@@ -197,7 +193,7 @@ Frame build_frame(const FrameSettings& settings, const SimState<D>& s, const Pre
     }
     // walls drawn as polygons (slopes, moving walls) go over the discs: no fluid disc reaches
     // into them
-    if (wall_geometry || !settings.wall_polygons.empty() || !moving_walls.empty()) {
+    if (wall_geometry) {
         auto wall_polygon = [&](const std::vector<std::array<float, 2>>& pts) {
             Polyline pl;
             pl.points = pts;

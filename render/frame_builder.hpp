@@ -31,6 +31,7 @@ struct FrameSettings {
     // walls drawn from the scene's geometry (2D): the dummy layers' extent as grey rectangles,
     // [x0, y0, x1, y1] [m]; empty: wall particles are drawn as discs
     std::vector<std::array<float, 4>> wall_rects;
+    bool wall_geometry = false;  // walls drawn from the geometry (rects, polygons), not as discs
     // walls that are not rectangles (a slope), as filled grey polygons [m]
     std::vector<std::vector<std::array<float, 2>>> wall_polygons;
     bool surface_line = false;  // the free surface as a line (render.free_surface_line)

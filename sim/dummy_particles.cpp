@@ -89,7 +89,7 @@ Real slope_height(const Vec<D>& x, Real toe_x, Real base_y, Real angle_rad) {
 template <int D>
 bool slope_allows_fluid(const Vec<D>& x, const Vec<D>& lo, const Vec<D>& hi, Real toe_x,
                         Real angle_rad, Real d0) {
-    if (x[0] < lo[0] || x[0] > hi[0]) return true;
+    if (x[0] < lo[0] || x[0] > hi[0] || x[1] < lo[1] || x[1] > hi[1]) return true;
     return slope_height<D>(x, toe_x, lo[1], angle_rad) >= 0.5 * d0 * (1.0 - 1e-9);
 }
 

@@ -33,7 +33,7 @@ void seed_slope(Particles<D>& pa, const Vec<D>& lo, const Vec<D>& hi, Real toe_x
 template <int D>
 Real slope_height(const Vec<D>& x, Real toe_x, Real base_y, Real angle_rad);
 
-/// A fluid node may be at x (inside the slope's x range) only this far above the line: d0/2, so
+/// A fluid node may be at x (inside the slope's box) only this far above the line: d0/2, so
 /// that on any other lattice no fluid node comes closer than that to the slope's dummies.
 template <int D>
 bool slope_allows_fluid(const Vec<D>& x, const Vec<D>& lo, const Vec<D>& hi, Real toe_x,

@@ -164,7 +164,8 @@ SimState<D> make_initial_state(const SceneSpec& spec, Params<D>& prm) {
                           static_cast<int>(w));
         else seed_block<D>(pa, lo, hi, d0, prm.rho0, static_cast<int>(w));
         if (ws.motion == "wave_paddle") {
-            // Goring's paddle along x, tabulated past the run's end (at rest after T_G anyway)
+            // Goring's paddle along x, tabulated over [0, 2 T_G] on 2e5 steps, whatever the run's
+            // end (after 2 T_G it has moved all but ~1e-8 of its stroke and stands still)
             MovingWall<D> mw;
             mw.wall_id = static_cast<std::int32_t>(w);
             for (std::size_t i = first; i < pa.size(); ++i) {
@@ -172,8 +173,7 @@ SimState<D> make_initial_state(const SceneSpec& spec, Params<D>& prm) {
                 mw.x0.push_back(pa.x[i]);
             }
             const SolitaryWave wave = solitary_wave(spec);
-            const Real span = std::max<Real>(prm.t_end, 2.0 * wave.duration());
-            mw.trajectory = PaddleTrajectory(wave, span, std::max(20000, static_cast<int>(span / 1e-4)));
+            mw.trajectory = PaddleTrajectory(wave, 2.0 * wave.duration(), 200000);
             prm.moving_walls.push_back(std::move(mw));
         }
     }

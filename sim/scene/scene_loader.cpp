@@ -5,6 +5,7 @@
 
 #include <cerrno>
 #include <cmath>
+#include <numbers>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -143,6 +144,13 @@ WallSpec read_wall(JsonReader& r, const SceneSpec& s) {
     if (w.type == "slope") {
         w.toe_x = r.number("toe_x", NumberRange::closed(w.box.min[0], w.box.max[0]));
         w.angle = r.number("angle", NumberRange::open(0.0, 90.0));
+        // the dummies lie under the line inside the box: a line leaving through the box's top
+        // would leave a plateau with no upward-facing wall
+        const double rise = (w.box.max[0] - w.toe_x) * std::tan(w.angle * std::numbers::pi / 180.0);
+        if (rise > (w.box.max[1] - w.box.min[1]) * (1 + 1e-9))
+            r.fail_expected("angle", "a slope that reaches x = max at or below the box's top (it rises " +
+                                         format_number(rise) + " m over the box, which is " +
+                                         format_number(w.box.max[1] - w.box.min[1]) + " m tall)");
     }
     w.motion = r.string_or("motion", w.motion, kWallMotions);
     if (w.motion != "fixed" && w.type != "box")
@@ -226,7 +234,8 @@ WaveSpec read_wave(JsonReader& r) {
     w.present = true;
     w.theory = r.string_or("theory", w.theory, {"solitary"});
     // 0.78: the highest solitary wave (McCowan's limit); the paper runs 0.1-0.7
-    w.H_over_d = r.number("H_over_d", NumberRange::open_closed(0.0, 0.78));
+    // 0.01: below it the generation time grows past a minute (T_G ~ (H/d)^-1/2)
+    w.H_over_d = r.number("H_over_d", NumberRange::closed(0.01, 0.78));
     w.depth = r.number("depth", NumberRange::positive());
     r.finish();
     return w;
@@ -365,17 +374,19 @@ std::vector<ProbeSpec> read_probes(std::vector<JsonReader> readers, const SceneS
             p.x_max = r.number("x_max", in_x);
             if (!(p.x_max > p.x_min)) r.fail_expected("x_max", "a number > x_min");
             p.dx = r.number("dx", NumberRange::positive());
-            if ((p.x_max - p.x_min) / p.dx > 1e6)
-                r.fail_expected("dx", "at most 1e6 gauges over [x_min, x_max]");
+            if ((p.x_max - p.x_min) / p.dx > 1e4)
+                r.fail_expected("dx", "at most 1e4 gauges over [x_min, x_max] (each scans every particle)");
             p.level = r.number("level", NumberRange::closed(s.domain.min[1], s.domain.max[1]));
             JsonValue times = r.get("times", "a non-empty array of ascending times [s]");
             const json& v = times.json();
             if (!v.is_array() || v.empty()) times.fail_expected("a non-empty array of ascending times [s]");
             for (std::size_t k = 0; k < v.size(); ++k) {
                 const double t = v[k].is_number() ? v[k].get<double>() : -1.0;
-                if (!v[k].is_number() || !(t > 0) || (k > 0 && !(t > p.times.back())))
-                    times.fail_expected("ascending times > 0 [s] (entry " + std::to_string(k) +
-                                        " is " + v[k].dump() + ")");
+                if (!v[k].is_number() || !(t > 0) || (k > 0 && !(t > p.times.back())) ||
+                    t > s.time.end * (1 + 1e-12))
+                    times.fail_expected("ascending times in (0, time.end = " +
+                                        format_number(s.time.end) + "] [s] (entry " +
+                                        std::to_string(k) + " is " + v[k].dump() + ")");
                 p.times.push_back(t);
             }
         }
@@ -416,6 +427,50 @@ RenderSpec read_render(JsonReader& r, int dim) {
     }
     r.finish();
     return rs;
+}
+
+// a "wave_paddle" wall against the rest of the scene: one paddle, water of the wave's depth in
+// front of it, gravity along -y, no bodies (their wall contact assumes walls at rest)
+void check_wave_paddle(const SceneSpec& s) {
+    std::optional<std::size_t> paddle;
+    for (std::size_t w = 0; w < s.walls.size(); ++w) {
+        if (s.walls[w].motion != "wave_paddle") continue;
+        if (paddle)
+            throw InputError(s.source, "/walls/" + std::to_string(w) + "/motion",
+                             "expected one \"wave_paddle\" wall, got a second (the first is /walls/" +
+                                 std::to_string(*paddle) + ")");
+        paddle = w;
+    }
+    if (!paddle) return;
+    const std::string at = "/walls/" + std::to_string(*paddle);
+    if (!s.bodies.empty())
+        throw InputError(s.source, "/bodies",
+                         "expected no bodies in a scene with a moving wall (" + at +
+                             "): a body's contact with a moving wall is not modelled");
+    const Vec3d& g = s.physics.g;
+    if (!(g[1] < 0) || g[0] != 0 || g[2] != 0)
+        throw InputError(s.source, "/physics/g",
+                         "expected gravity along -y, [0, -g] with g > 0, for the wave paddle's "
+                         "solitary wave (" + at + ")");
+    const BoxSpec& pb = s.walls[*paddle].box;
+    // the fluid region just in front of the paddle's face, on its floor
+    const double x_front = pb.max[0] + 0.5 * s.d0;
+    const FluidRegionSpec* front = nullptr;
+    for (const FluidRegionSpec& f : s.fluid)
+        if (f.box.min[0] <= x_front && x_front <= f.box.max[0] &&
+            f.box.min[1] <= pb.min[1] + 0.5 * s.d0 && pb.min[1] < f.box.max[1])
+            front = &f;
+    if (!front)
+        throw InputError(s.source, at,
+                         "expected fluid against the paddle's +x face (a fluid box containing x = " +
+                             format_number(x_front) + " from y = " + format_number(pb.min[1]) +
+                             ")");
+    const double depth = front->box.max[1] - pb.min[1];
+    if (std::abs(depth - s.wave.depth) > 0.5 * s.d0)
+        throw InputError(s.source, "/wave/depth",
+                         "expected the still-water depth in front of the paddle, " +
+                             format_number(depth) + " m (the fluid's top minus the paddle's "
+                             "bottom), within d0/2, got " + format_number(s.wave.depth));
 }
 
 FigureSpec read_figure(JsonReader& r, const SceneSpec& s) {
@@ -521,6 +576,7 @@ SceneSpec read_scene(const json& doc, const std::string& source) {
     if (std::optional<JsonReader> r = top.optional_object("output")) s.output = read_output(*r);
     if (std::optional<JsonReader> r = top.optional_object("figure")) s.figure = read_figure(*r, s);
     top.finish();
+    check_wave_paddle(s);
     return s;
 }
 

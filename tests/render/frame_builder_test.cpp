@@ -54,32 +54,28 @@ TEST(FrameSettings, FromTheScene) {
 // rectangle: the driver passes it where it is, and it is drawn as a filled grey outline
 TEST(FrameSettings, SlopeIsAPolygonAndAMovingWallIsNotFixed) {
     SceneSpec s = scene();
-    WallSpec tank, slope, paddle, low;
+    WallSpec tank, slope, paddle;
     tank.box = {{0, 0, 0}, {1.0, 0.8, 0}};
     slope.type = "slope";
     slope.box = {{0.6, 0, 0}, {1.0, 0.8, 0}};
     slope.toe_x = 0.6;
     slope.angle = 45;
-    low = slope;
-    low.box.max[1] = 0.2;  // the line leaves through the top: four corners
     paddle.type = "box";
     paddle.box = {{-0.1, 0, 0}, {0, 0.5, 0}};
     paddle.motion = "wave_paddle";
-    s.walls = {tank, slope, paddle, low};
+    s.walls = {tank, slope, paddle};
     const FrameSettings f = frame_settings(s);
     EXPECT_EQ(f.wall_rects.size(), 3u);  // the tank's bed and sides only
-    ASSERT_EQ(f.wall_polygons.size(), 2u);
+    ASSERT_EQ(f.wall_polygons.size(), 1u);
     ASSERT_EQ(f.wall_polygons[0].size(), 3u);
     EXPECT_FLOAT_EQ(f.wall_polygons[0][0][0], 0.6f);
     EXPECT_FLOAT_EQ(f.wall_polygons[0][1][0], 1.0f);
     EXPECT_NEAR(f.wall_polygons[0][1][1], 0.4f, 1e-6);  // 45 degrees over 0.4 m
-    ASSERT_EQ(f.wall_polygons[1].size(), 4u);
-    EXPECT_NEAR(f.wall_polygons[1][1][0], 0.8f, 1e-6);  // reaches y = 0.2 at x = 0.8
     const Frame fr = build_frame<2>(f, state(), PressureRange{0.0, 1000.0}, {}, {},
                                     {{{0.1f, 0.0f}, {0.2f, 0.0f}, {0.2f, 0.5f}, {0.1f, 0.5f}}});
-    ASSERT_EQ(fr.outlines.size(), 3u);  // two slopes, one paddle
-    EXPECT_TRUE(same(fr.outlines[2].fill, kWallColor));
-    EXPECT_FLOAT_EQ(fr.outlines[2].points[0][0], 0.1f);
+    ASSERT_EQ(fr.outlines.size(), 2u);  // the slope, the paddle
+    EXPECT_TRUE(same(fr.outlines[1].fill, kWallColor));
+    EXPECT_FLOAT_EQ(fr.outlines[1].points[0][0], 0.1f);
 }
 
 TEST(BuildFrame, OneDiscPerParticleWallsFirst) {
