@@ -145,6 +145,38 @@ TEST(Checkpoint, ResumedRunKeepsTheCheckpointSchedule) {
     if (!HasFailure()) fs::remove_all(dir);
 }
 
+// the wave paddle in a 2 m tank at d0 = 0.02 m: gauges every step and a profile before and after
+// the checkpoint at 0.2 s come out of a resumed run byte for byte as out of one run
+TEST(Checkpoint, ResumedPaddleRunKeepsItsGaugesAndProfiles) {
+    const fs::path dir = fresh_dir("checkpoint_paddle");
+    const std::string scene =
+        quoted(std::string(ISPH_SOURCE_DIR) + "/scenes/wave_paddle.json") +
+        " --set d0=0.02 --set time.end=0.3 --set time.output_interval=0.1"
+        " --set 'domain.max=[2.3, 1.6]' --set 'fluid.0.box.max=[2.0, 0.3]'"
+        " --set 'walls.0.max=[2.0, 1.2]' --set 'walls.1.min=[1.7, 0.0]'"
+        " --set 'walls.1.max=[2.0, 1.0]' --set walls.1.toe_x=1.7"
+        " --set 'probes=[{\"type\":\"wave_gauge\",\"name\":\"g\",\"x\":0.5,\"level\":0.3},"
+        "{\"type\":\"surface_profile\",\"name\":\"p\",\"x_min\":0.2,\"x_max\":1.6,"
+        "\"dx\":0.1,\"level\":0.3,\"times\":[0.13,0.27]}]'"
+        " --set 'figure.times=[0.1]' --set output.frames=false --no-video --quiet";
+    ASSERT_EQ(run_isph(dir, scene + " --out " + quoted((dir / "ref").string())).exit_code, 0);
+    ASSERT_EQ(run_isph(dir, scene + " --out " + quoted((dir / "part").string()) +
+                                " --end-time 0.2 --checkpoint-every 0.2")
+                  .exit_code,
+              0);
+    const testing::CommandResult r =
+        run_isph(dir, scene + " --resume " + quoted((dir / "part").string()) + " --end-time 0.3");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(run_json(dir / "ref")["final_state_hash"], run_json(dir / "part")["final_state_hash"]);
+    EXPECT_EQ(run_json(dir / "ref")["wave"], run_json(dir / "part")["wave"]);
+    for (const char* f : {"gauges.csv", "profile_p.csv"})
+        EXPECT_TRUE(read_text(dir / "ref" / f) == read_text(dir / "part" / f)) << f << " differs";
+    // both profile times were taken (two columns after x)
+    const std::string prof = read_text(dir / "ref" / "profile_p.csv");
+    EXPECT_NE(prof.find("eta at t=0.13 s [m],eta at t=0.27 s [m]"), std::string::npos) << prof;
+    if (!HasFailure()) fs::remove_all(dir);
+}
+
 // a finished tiny run with a checkpoint at its end, to damage
 fs::path checkpointed_run(const fs::path& dir) {
     testing::write_text(dir / "scene.json", testing::kTinyStillWater);
