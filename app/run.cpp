@@ -212,11 +212,13 @@ struct StepStats {
     int last_iterations = 0;
     long long pushed_out = 0;  // fluid particles put back out of a body (safety net)
     long long setups = 0;      // preconditioner hierarchies built (amg-pcg)
+    long long inside_walls_max = 0;  // most fluid particles behind a wall after any step
 
     void add(const StepReport& r) {
         ++solves;
         setups += r.ppe.preconditioner_setup;
         pushed_out += r.pushed_out;
+        inside_walls_max = std::max<long long>(inside_walls_max, r.inside_walls);
         iterations_sum += r.ppe.iterations;
         iterations_max = std::max(iterations_max, r.ppe.iterations);
         residual_max = std::max(residual_max, static_cast<double>(r.ppe.relative_residual));
@@ -229,7 +231,7 @@ struct StepStats {
     void save(ByteWriter& w) const {
         w.value(solves); w.value(iterations_sum); w.value(iterations_max); w.value(residual_max);
         w.value(closest_min); w.value(dt_min); w.value(dt_max); w.value(last_iterations);
-        w.value(pushed_out); w.value(setups);
+        w.value(pushed_out); w.value(setups); w.value(inside_walls_max);
     }
     void restore(ByteReader& r) {
         const char* what = "the step statistics";
@@ -243,6 +245,7 @@ struct StepStats {
         last_iterations = r.value<int>(what);
         pushed_out = r.value<long long>(what);
         setups = r.value<long long>(what);
+        inside_walls_max = r.value<long long>(what);
     }
 };
 
@@ -755,6 +758,7 @@ class Driver {
         j["dt"] = {{"min", finite_or_null(stats_.dt_min)},
                    {"max", stats_.solves > 0 ? json(stats_.dt_max) : json(nullptr)}};
         j["closest_pair_min_over_d0"] = finite_or_null(stats_.closest_min / prm_.d0);
+        j["fluid_inside_walls_max"] = stats_.inside_walls_max;
         j["final_image_hash"] = final_hash_.empty() ? json(nullptr) : json(final_hash_);
         j["final_state_hash"] = state_hash<D>(state_);
         if (checkpointing_)

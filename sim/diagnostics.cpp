@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 
+#include "dummy_particles.hpp"
 #include "neighbour_grid.hpp"
 #include "parallel.hpp"
 
@@ -63,6 +64,47 @@ Real closest_pair(const Particles<D>& pa, const NeighbourList<D>& nb) {
     });
 }
 
+template <int D>
+Index fluid_inside_walls(const Params<D>& prm, const Particles<D>& pa, Real t) {
+    using Type = typename WallGeometry<D>::Type;
+    const Index n = static_cast<Index>(pa.size());
+    std::vector<Vec<D>> shift(prm.walls.size(), Vec<D>::Zero());
+    for (std::size_t w = 0; w < prm.walls.size(); ++w)
+        if (prm.walls[w].moving >= 0) {
+            const MovingWall<D>& m = prm.moving_walls[static_cast<std::size_t>(prm.walls[w].moving)];
+            shift[w] = m.trajectory.displacement(t) * m.direction;
+        }
+    return static_cast<Index>(fixed_order_sum(n, [&](Index i) -> Real {
+        if (pa.kind[i] != Kind::Fluid) return 0.0;
+        const Vec<D>& x = pa.x[i];
+        for (std::size_t w = 0; w < prm.walls.size(); ++w) {
+            const WallGeometry<D>& g = prm.walls[w];
+            const Vec<D> lo = g.lo + shift[w], hi = g.hi + shift[w];
+            bool inside = false;
+            switch (g.type) {
+                case Type::Tank: {
+                    if (x[1] > hi[1]) break;  // above the walls' top: outside the tank
+                    inside = x[1] < lo[1];
+                    for (int d = 0; d < D; ++d)
+                        if (d != 1) inside = inside || x[d] < lo[d] || x[d] > hi[d];
+                    break;
+                }
+                case Type::Box:
+                    inside = (x.array() > lo.array()).all() && (x.array() < hi.array()).all();
+                    break;
+                case Type::Slope:
+                    inside = (x.array() > lo.array()).all() && (x.array() < hi.array()).all() &&
+                             slope_height<D>(x, g.toe_x, lo[1], g.angle) < 0;
+                    break;
+            }
+            if (inside) return 1.0;
+        }
+        return 0.0;
+    }));
+}
+
+template Index fluid_inside_walls<2>(const Params<2>&, const Particles<2>&, Real);
+template Index fluid_inside_walls<3>(const Params<3>&, const Particles<3>&, Real);
 template void check_state<2>(const Params<2>&, const SimState<2>&);
 template void check_state<3>(const Params<3>&, const SimState<3>&);
 template Real closest_pair<2>(const Particles<2>&, const NeighbourList<2>&);

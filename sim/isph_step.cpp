@@ -373,6 +373,7 @@ StepReport advance(const Params<D>& prm, SimState<D>& s, StepWorkspace<D>& ws, R
         const Vec<D> shift = w.trajectory.displacement(t_new) * w.direction;
         for (std::size_t k = 0; k < w.particles.size(); ++k) pa.x[w.particles[k]] = w.x0[k] + shift;
     }
+    if (!prm.walls.empty()) rep.inside_walls = fluid_inside_walls<D>(prm, pa, t_new);
     rep.times.shifting = since(t0);
 
     s.time = t_new;

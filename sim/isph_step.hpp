@@ -33,6 +33,7 @@ struct StepReport {
     Real u_max = 0;         // max fluid speed after the step [m/s]
     Real closest_pair = 0;  // at the start of the step [m]
     Index pushed_out = 0;   // fluid particles put back on a body's surface (keep_fluid_out_of_bodies)
+    Index inside_walls = 0; // fluid particles inside a wall after the step (fluid_inside_walls)
     StageTimes times;
 };
 

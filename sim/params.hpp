@@ -46,6 +46,17 @@ struct CollisionParams {
     Real restitution = 0.2;  // e: 0 perfectly inelastic, 1 elastic
 };
 
+/// Where a wall is solid (for the leak check fluid_inside_walls()): a tank is solid outside its
+/// inner box below its top, a box inside it (moved by its trajectory if it moves), a slope in its
+/// box below its line.
+template <int D>
+struct WallGeometry {
+    enum class Type { Tank, Box, Slope } type = Type::Tank;
+    Vec<D> lo = Vec<D>::Zero(), hi = Vec<D>::Zero();
+    Real toe_x = 0, angle = 0;  // slope [m], [rad]
+    int moving = -1;            // index in Params::moving_walls, or -1
+};
+
 /// A dummy-particle wall that follows a prescribed trajectory (the wave paddle, section 3.1): its
 /// particles sit at x0 + X(t) e and move with dX/dt e, which the wall rule and the PPE take as
 /// the wall's velocity.
@@ -103,6 +114,7 @@ struct Params {
 
     std::vector<BodyModel<D>> bodies;  // rigid bodies (section 2.3); empty: no body stage
     std::vector<MovingWall<D>> moving_walls;  // empty: every wall stands still
+    std::vector<WallGeometry<D>> walls;       // every wall of the scene, in its order
 };
 
 }  // namespace isph

@@ -90,6 +90,17 @@ Params<D> make_params(const SceneSpec& spec) {
     p.output_interval = spec.time.output_interval;
     p.domain_min = to_vec<D>(spec.domain.min);
     p.domain_max = to_vec<D>(spec.domain.max);
+    for (const WallSpec& w : spec.walls) {
+        WallGeometry<D> g;
+        g.type = w.type == "tank"  ? WallGeometry<D>::Type::Tank
+                 : w.type == "box" ? WallGeometry<D>::Type::Box
+                                   : WallGeometry<D>::Type::Slope;
+        g.lo = to_vec<D>(w.box.min);
+        g.hi = to_vec<D>(w.box.max);
+        g.toe_x = w.toe_x;
+        g.angle = w.angle * std::numbers::pi / 180.0;
+        p.walls.push_back(g);
+    }
     for (const BodySpec& b : spec.bodies) {
         BodyModel<D> m;
         m.name = b.name;
@@ -174,6 +185,7 @@ SimState<D> make_initial_state(const SceneSpec& spec, Params<D>& prm) {
             }
             const SolitaryWave wave = solitary_wave(spec);
             mw.trajectory = PaddleTrajectory(wave, 2.0 * wave.duration(), 200000);
+            prm.walls[w].moving = static_cast<int>(prm.moving_walls.size());
             prm.moving_walls.push_back(std::move(mw));
         }
     }

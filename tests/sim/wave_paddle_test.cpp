@@ -12,6 +12,7 @@
 
 #include <cstdio>
 
+#include "diagnostics.hpp"
 #include "run_scene.hpp"
 #include "wave_paddle.hpp"
 
@@ -149,6 +150,30 @@ TEST(WavePaddle, BeachKeepsTheLatticeWhole) {
     EXPECT_GE(closest, d0 * (1 - 1e-9));
 }
 
+// the leak detector the runs report (run.json fluid_inside_walls_max): fluid in a tank's wall, in
+// the paddle where it has moved to, under the beach's line, counts; fluid in the water or
+// splashed over the tank's top does not
+TEST(WavePaddle, FluidInsideAWallIsCounted) {
+    test::Run2 run("wave_paddle.json", short_tank(0.4));
+    EXPECT_EQ(fluid_inside_walls<2>(run.prm, run.s.particles, 0.0), 0);
+    const double t = 1.0, X = run.prm.moving_walls[0].trajectory.displacement(t);
+    ASSERT_GT(X, 0.05);
+    Particles<2> pa;
+    auto count = [&](double x, double y) {
+        pa = Particles<2>();
+        pa.add(Vec<2>(x, y), Vec<2>::Zero(), 0.1, 1000, Kind::Fluid, -1);
+        return fluid_inside_walls<2>(run.prm, pa, t);
+    };
+    EXPECT_EQ(count(1.0, 0.1), 0);          // water
+    EXPECT_EQ(count(1.0, -0.005), 1);       // in the bed
+    EXPECT_EQ(count(2.05, 0.5), 1);         // in the right wall
+    EXPECT_EQ(count(2.05, 1.3), 0);         // over the tank's top
+    EXPECT_EQ(count(X - 0.02, 0.2), 1);     // in the paddle, where it is at t
+    EXPECT_EQ(count(X + 0.01, 0.2), 0);     // in front of it
+    EXPECT_EQ(count(1.9, 0.15), 1);         // under the beach (its line is at 0.2 there)
+    EXPECT_EQ(count(1.9, 0.25), 0);         // on it
+}
+
 // the highest wave, the fastest paddle (0.92 m/s at the crest): through the whole stroke the
 // paddle's particles are where its trajectory says, and no fluid gets behind its face
 TEST(WavePaddle, MovingWallFollowsItsTrajectoryAndLetsNoFluidThrough) {
@@ -161,8 +186,9 @@ TEST(WavePaddle, MovingWallFollowsItsTrajectoryAndLetsNoFluidThrough) {
     int steps = 0;
     double min_gap = 1e300;  // fluid x minus the paddle face, over all steps [m]
     while (run.s.time < T) {
-        advance<2>(run.prm, run.s, run.ws, T);  // one step
+        const StepReport r = advance<2>(run.prm, run.s, run.ws, T);  // one step
         ++steps;
+        ASSERT_EQ(r.inside_walls, 0) << "step " << steps;
         const double X = w.trajectory.displacement(run.s.time);
         for (std::size_t k = 0; k < w.particles.size(); ++k)
             ASSERT_EQ(run.s.particles.x[w.particles[k]][0], w.x0[k][0] + X) << "step " << steps;
