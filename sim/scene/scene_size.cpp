@@ -37,6 +37,15 @@ SceneSize estimate_size(const SceneSpec& spec) {
     for (const WallSpec& w : spec.walls) {
         const double outer = lattice(w.box, d0, dim, 2 * layers), inner = lattice(w.box, d0, dim);
         // (inf - inf would be NaN, and NaN passes every size check)
+        if (w.type == "slope") {
+            // a band `layers` d0 deep under the line across the box (plus a node at each end)
+            const double run = w.box.max[0] - w.toe_x;
+            const double length = run / std::cos(w.angle * kPi / 180.0);
+            double across = 1;
+            for (int d = 2; d < dim; ++d) across *= nodes(w.box.min[d], w.box.max[d], d0);
+            s.wall += std::min(inner, (length / d0 + 2.0) * (layers + 1.0) * across);
+            continue;
+        }
         s.wall += w.type != "tank" ? inner : std::isinf(outer) ? outer : outer - inner;
     }
     for (const BodySpec& b : spec.bodies) s.solid += lattice(b.box, d0, dim);
