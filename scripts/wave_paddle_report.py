@@ -16,9 +16,16 @@ Measures, per run (theory: eta = H sech^2(k (x - c (t - t_c))), c = sqrt(g (d + 
                     |t - t_crest| <= 2 / (k c) (the crest's width), over H: the shape alone
   run-up            highest connected fluid on the beach above still water, against Synolakis'
                     law R / d = 2.831 sqrt(cot beta) (H / d)^(5/4)
+  fluid in walls    run.json's fluid_inside_walls_max (after every step), and the worst count
+                    in the particle files (figure times) of fluid in the bed, the paddle, the end
+                    wall or under the beach
 """
+import base64
 import csv
+import glob
 import json
+import re
+import struct
 import math
 import os
 import sys
@@ -56,6 +63,44 @@ def crest(t, eta):
     return eta[k], t[k]
 
 
+def vtp_arrays(path):
+    """Points and kind of an isph particle file (inline binary, UInt64 headers)."""
+    text = open(path).read()
+    out = {}
+    for name, body in re.findall(r'Name="(Points|kind)"[^>]*format="binary">\s*([A-Za-z0-9+/=]+)', text):
+        raw = base64.b64decode(body)
+        n = struct.unpack("<Q", raw[:8])[0]
+        out[name] = np.frombuffer(raw[8:8 + n], dtype=np.float64 if name == "Points" else np.int32)
+    t = float(re.search(r'Name="TimeValue"[^>]*>([^<]+)<', text).group(1))
+    return t, out["Points"].reshape(-1, 3), out["kind"]
+
+
+def goring_X(t, H, d, g=9.81):
+    """Exact integral of Goring's law (sim/wave_paddle.hpp), by Newton."""
+    k, c = math.sqrt(3 * H / (4 * d ** 3)), math.sqrt(g * (d + H))
+    tc = (2 / (k * c)) * (3.8 + H / d) / 2
+    A, th0, X = H / (k * d), math.tanh(-k * c * tc), 0.0
+    for _ in range(100):
+        th = k * (c * (t - tc) - X)
+        f = X - A * (math.tanh(th) - th0)
+        X -= f / (1 + A * k / math.cosh(th) ** 2)
+    return X
+
+
+def leaks(run_dir, H, d):
+    """Fluid inside a wall of scenes/wave_paddle.json's tank (bed y < 0, paddle x < X(t), end
+    wall x > 10.7, under the 45-degree beach from 9.7 m) in the particle files: the worst count."""
+    worst = 0
+    for f in sorted(glob.glob(os.path.join(run_dir, "particles", "particles_*.vtp"))):
+        t, x, kind = vtp_arrays(f)
+        fl = x[kind == 0]
+        X = goring_X(t, H, d)
+        bad = (fl[:, 1] < 0) | (fl[:, 0] < X) | (fl[:, 0] > 10.7) | \
+              ((fl[:, 0] > 9.7) & (fl[:, 1] < 1.0) & (fl[:, 1] - (fl[:, 0] - 9.7) < 0))
+        worst = max(worst, int(bad.sum()))
+    return worst
+
+
 def analyse(run_dir):
     with open(os.path.join(run_dir, "run.json")) as f:
         run = json.load(f)
@@ -86,6 +131,9 @@ def analyse(run_dir):
         res["runup"] = ru[0]["max"]
         res["runup_law"] = ru[0].get("synolakis_law", math.nan)
     res["profile"] = os.path.join(run_dir, "profile_fig1.csv")
+    # leaks: every step where the run recorded it, else the particle files (figure times)
+    res["leak"] = run.get("fluid_inside_walls_max")
+    res["leak_files"] = leaks(run_dir, H, d)
     return res
 
 
@@ -94,18 +142,18 @@ def fmt(v, spec):
 
 
 def table(results):
-    lines = ["| H/d | d0 [m] | fluid | status | crest at 3 m / H | error | celerity 2-5 m / sqrt(g(d+H)) | error | sech² RMS / H | run-up R [m] | Synolakis law [m] | R / law | steps | wall [s] |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    lines = ["| H/d | d0 [m] | fluid | status | crest at 3 m / H | error | celerity 2-5 m / sqrt(g(d+H)) | error | sech² RMS / H | run-up R [m] | Synolakis law [m] | R / law | fluid in walls (every step / particle files) | steps | wall [s] |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in sorted(results, key=lambda r: (r["H_over_d"], r["d0"])):
         a = r.get("crest3", math.nan) / r["H"]
         cc = r.get("c25", math.nan) / r["c"]
-        lines.append("| %.1f | %g | %d | %s | %s | %s%% | %s | %s%% | %s | %s | %s | %s | %d | %.0f |" % (
+        lines.append("| %.1f | %g | %d | %s | %s | %s%% | %s | %s%% | %s | %s | %s | %s | %s / %d | %d | %.0f |" % (
             r["H_over_d"], r["d0"], r["fluid"], r["status"] + ("" if r["status"] == "done" else " at %.2f s" % r["t_end"]),
             fmt(a, ".3f"), fmt(100 * (a - 1), "+.1f"), fmt(cc, ".3f"), fmt(100 * (cc - 1), "+.1f"),
             fmt(r.get("rms3", math.nan), ".3f"), fmt(r.get("runup", math.nan), ".3f"),
             fmt(r.get("runup_law", math.nan), ".3f"),
             fmt(r.get("runup", math.nan) / r.get("runup_law", math.nan) if "runup" in r else math.nan, ".2f"),
-            r["steps"], r["wall"]))
+            "–" if r["leak"] is None else str(r["leak"]), r["leak_files"], r["steps"], r["wall"]))
     return "\n".join(lines)
 
 
