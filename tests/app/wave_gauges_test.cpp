@@ -80,5 +80,32 @@ TEST(WaveGauges, CoarseSolitaryWaveHasItsHeightAndCelerity) {
               run.at("steps").get<long long>() + 2);
 }
 
+// the paddle, the beach and the gauges on 1 and 2 threads: the same state and the same gauges,
+// bit for bit (2 m tank, d0 = 0.02 m, 0.4 s)
+TEST(WaveGauges, OneAndTwoThreadsGiveTheSameWave) {
+    const auto dir = testing::fresh_dir("wave_gauges_threads");
+    const std::string scene =
+        testing::quoted(std::string(ISPH_SOURCE_DIR) + "/scenes/wave_paddle.json") +
+        " --quiet --set d0=0.02 --set wave.H_over_d=0.6 --set time.end=0.4"
+        " --set 'domain.max=[2.3, 1.6]' --set 'fluid.0.box.max=[2.0, 0.3]'"
+        " --set 'walls.0.max=[2.0, 1.2]' --set 'walls.1.min=[1.7, 0.0]'"
+        " --set 'walls.1.max=[2.0, 1.0]' --set walls.1.toe_x=1.7"
+        " --set 'probes=[{\"type\":\"wave_gauge\",\"name\":\"g\",\"x\":0.8,\"level\":0.3},"
+        "{\"type\":\"run_up\",\"name\":\"r\",\"x\":1.7,\"level\":0.3}]'"
+        " --set 'figure.times=[0.1]' --set output.video=false";
+    for (const char* t : {"1", "2"}) {
+        const testing::CommandResult r = testing::run_isph(
+            dir, scene + " --threads " + t + " --out " + testing::quoted((dir / t).string()));
+        ASSERT_EQ(r.exit_code, 0) << r.err;
+    }
+    const nlohmann::json a = nlohmann::json::parse(testing::read_text(dir / "1" / "run.json"));
+    const nlohmann::json b = nlohmann::json::parse(testing::read_text(dir / "2" / "run.json"));
+    EXPECT_EQ(a.at("final_state_hash"), b.at("final_state_hash"));
+    EXPECT_EQ(a.at("final_image_hash"), b.at("final_image_hash"));
+    EXPECT_EQ(a.at("threads"), 1);
+    EXPECT_EQ(b.at("threads"), 2);
+    EXPECT_TRUE(testing::read_text(dir / "1" / "gauges.csv") == testing::read_text(dir / "2" / "gauges.csv"));
+}
+
 }  // namespace
 }  // namespace isph
