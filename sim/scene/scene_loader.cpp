@@ -386,7 +386,9 @@ std::vector<ProbeSpec> read_probes(std::vector<JsonReader> readers, const SceneS
                     t > s.time.end * (1 + 1e-12))
                     times.fail_expected("ascending times in (0, time.end = " +
                                         format_number(s.time.end) + "] [s] (entry " +
-                                        std::to_string(k) + " is " + v[k].dump() + ")");
+                                        std::to_string(k) + " is " + v[k].dump() +
+                                        "; to stop a run early, --end-time leaves the later "
+                                        "profiles out)");
                 p.times.push_back(t);
             }
         }

@@ -361,7 +361,7 @@ std::vector<BadScene> bad_scenes() {
             "/walls/0", {"expected fluid against the paddle's +x face"}),
         bad("ProfileAfterTheEnd",
             patched(R"({"probes": [{"type": "surface_profile", "name": "p", "x_min": 0, "x_max": 1, "dx": 0.1, "level": 0.3, "times": [0.5, 2.0]}]})"),
-            "/probes/0/times", {"ascending times in (0, time.end = 1] [s] (entry 1 is 2.0)"}),
+            "/probes/0/times", {"ascending times in (0, time.end = 1] [s] (entry 1 is 2.0; to stop a run early, --end-time"}),
         bad("SlopeLeavesThroughTheTop",
             patched(R"({"walls": [{"type": "slope", "min": [0.5, 0], "max": [1, 0.2], "toe_x": 0.5, "angle": 45}]})"),
             "/walls/0/angle", {"a slope that reaches x = max at or below the box's top"}),
