@@ -139,7 +139,11 @@ nlohmann::json WaveGauges::summary(const SceneSpec& spec) const {
         const std::optional<Crest> c = crest_of(t, gauges_.column(p));
         if (g.type == "wave_gauge") {
             json e = {{"name", g.name}, {"x", g.x}};
-            if (c) {
+            // a largest value at the record's end is a crest still arriving (the run ended first)
+            if (c && !t.empty() && c->time >= t.back()) {
+                e["crest_passed"] = false;
+            } else if (c) {
+                e["crest_passed"] = true;
                 e["crest_eta"] = c->eta;
                 e["crest_time"] = c->time;
                 if (wave) e["crest_error_percent"] = 100.0 * (c->eta - wave->H) / wave->H;

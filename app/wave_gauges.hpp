@@ -49,7 +49,8 @@ class WaveGauges {
     /// Files it writes, relative to the output directory.
     std::vector<std::string> files() const;
 
-    /// Crest amplitude and arrival at each wave gauge, celerity between consecutive gauges (in x
+    /// Crest amplitude and arrival at each wave gauge (none where the largest value is the last
+    /// sample: "crest_passed": false), celerity between consecutive gauges with a crest (in x
     /// order), the largest run-up; with the solitary-wave theory when the scene has a wave.
     nlohmann::json summary(const SceneSpec& spec) const;
 

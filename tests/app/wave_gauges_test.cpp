@@ -65,6 +65,7 @@ TEST(WaveGauges, CoarseSolitaryWaveHasItsHeightAndCelerity) {
     double t_prev = 0;
     for (const auto& g : w.at("gauges")) {
         ASSERT_TRUE(g.contains("crest_time")) << g.dump();
+        EXPECT_TRUE(g.at("crest_passed").get<bool>());
         EXPECT_GT(g.at("crest_time").get<double>(), t_prev) << g.dump();
         t_prev = g.at("crest_time");
     }
@@ -105,6 +106,10 @@ TEST(WaveGauges, OneAndTwoThreadsGiveTheSameWave) {
     EXPECT_EQ(a.at("threads"), 1);
     EXPECT_EQ(b.at("threads"), 2);
     EXPECT_TRUE(testing::read_text(dir / "1" / "gauges.csv") == testing::read_text(dir / "2" / "gauges.csv"));
+    // by 0.4 s the crest (at the paddle at T_G / 2 = 0.91 s) has not reached the gauge at 0.8 m
+    EXPECT_FALSE(a.at("wave").at("gauges").at(0).at("crest_passed").get<bool>());
+    EXPECT_FALSE(a.at("wave").at("gauges").at(0).contains("crest_eta"));
+    EXPECT_TRUE(a.at("wave").at("celerity").empty());
 }
 
 }  // namespace
