@@ -50,19 +50,6 @@ def read_gauges(path):
     return {n: np.array(v) for n, v in cols.items()}
 
 
-def crest(t, eta):
-    k = int(np.nanargmax(eta))
-    if 0 < k < len(eta) - 1:
-        t0, t1, t2 = t[k - 1 : k + 2]
-        y0, y1, y2 = eta[k - 1 : k + 2]
-        d01, d12 = (y1 - y0) / (t1 - t0), (y2 - y1) / (t2 - t1)
-        a = (d12 - d01) / (t2 - t0)
-        if a < 0:
-            tc = min(max(0.5 * (t0 + t1) - d01 / (2 * a), t0), t2)
-            return max(y1, y1 + d01 * (tc - t1) + a * (tc - t0) * (tc - t1)), tc
-    return eta[k], t[k]
-
-
 def vtp_arrays(path):
     """Points and kind of an isph particle file (inline binary, UInt64 headers)."""
     text = open(path).read()
@@ -108,23 +95,24 @@ def analyse(run_dir):
     H, d, c, k = th["H"], th["d"], th["celerity"], th["k"]
     g = read_gauges(os.path.join(run_dir, "gauges.csv"))
     t = g["time"]
-    x_of = {e["name"]: e["x"] for e in run["wave"]["gauges"]}
-    by_x = {round(x, 6): n for n, x in x_of.items()}
+    # the crests as isph-render found them (run.json "wave": the largest eta at each gauge,
+    # parabola-refined); a crest the run ended before is absent
+    # (run.json files from before "crest_passed" count every crest they give)
+    crest = {round(e["x"], 6): e for e in run["wave"]["gauges"]
+             if "crest_eta" in e and e.get("crest_passed", True)}
     res = {"dir": run_dir, "H_over_d": round(H / d, 3), "H": H, "d": d, "c": c, "k": k,
            "d0": run["d0"], "fluid": run["particles"]["fluid"], "steps": run["steps"],
            "wall": run["wall_time"]["total"], "status": run["status"],
            "t_end": run["simulated_time"], "t_c": 0.5 * th["generation_time"]}
-    if 3.0 in by_x:
-        e3 = g[by_x[3.0]]
-        a3, t3 = crest(t, e3)
-        res["crest3"], res["t3"] = a3, t3
+    if 3.0 in crest:
+        e3 = g[crest[3.0]["name"]]
+        res["crest3"], t3 = crest[3.0]["crest_eta"], crest[3.0]["crest_time"]
         w = np.abs(t - t3) <= 2.0 / (k * c)
         theory = H / np.cosh(k * c * (t[w] - t3)) ** 2
         ok = ~np.isnan(e3[w])
         res["rms3"] = float(np.sqrt(np.mean((e3[w][ok] - theory[ok]) ** 2)) / H)
-    if 2.0 in by_x and 5.0 in by_x:
-        _, t2 = crest(t, g[by_x[2.0]])
-        _, t5 = crest(t, g[by_x[5.0]])
+    if 2.0 in crest and 5.0 in crest:
+        t2, t5 = crest[2.0]["crest_time"], crest[5.0]["crest_time"]
         res["c25"] = 3.0 / (t5 - t2) if t5 > t2 else math.nan
     ru = run["wave"].get("run_up", [])
     if ru and ru[0].get("max") is not None:

@@ -58,6 +58,15 @@ inline CommandResult run_isph(const std::filesystem::path& dir, const std::strin
     return r;
 }
 
+/// --set arguments that shorten scenes/wave_paddle.json's tank to `length` m (its beach the last
+/// 0.3 m, from length - 0.3 m), at d0 = 0.02 m, with no frames
+inline std::string short_paddle_tank(const std::string& length, const std::string& toe) {
+    return " --set d0=0.02 --set 'domain.max=[" + length + ".3, 1.6]' --set 'fluid.0.box.max=[" +
+           length + ".0, 0.3]' --set 'walls.0.max=[" + length + ".0, 1.2]' --set 'walls.1.min=[" +
+           toe + ", 0.0]' --set 'walls.1.max=[" + length + ".0, 1.0]' --set walls.1.toe_x=" + toe +
+           " --set output.frames=false";
+}
+
 /// 2D still water, d0 = 0.1 m: 0.4 m x 0.3 m of water in a 0.4 m wide tank (12 fluid
 /// particles), 0.05 s with outputs at 0, 0.025 and 0.05 s, 160 x 96 images, three probes.
 constexpr const char* kTinyStillWater = R"({

@@ -151,14 +151,11 @@ TEST(Checkpoint, ResumedPaddleRunKeepsItsGaugesAndProfiles) {
     const fs::path dir = fresh_dir("checkpoint_paddle");
     const std::string scene =
         quoted(std::string(ISPH_SOURCE_DIR) + "/scenes/wave_paddle.json") +
-        " --set d0=0.02 --set time.end=0.3 --set time.output_interval=0.1"
-        " --set 'domain.max=[2.3, 1.6]' --set 'fluid.0.box.max=[2.0, 0.3]'"
-        " --set 'walls.0.max=[2.0, 1.2]' --set 'walls.1.min=[1.7, 0.0]'"
-        " --set 'walls.1.max=[2.0, 1.0]' --set walls.1.toe_x=1.7"
+        " --set time.end=0.3 --set time.output_interval=0.1" + testing::short_paddle_tank("2", "1.7") +
         " --set 'probes=[{\"type\":\"wave_gauge\",\"name\":\"g\",\"x\":0.5,\"level\":0.3},"
         "{\"type\":\"surface_profile\",\"name\":\"p\",\"x_min\":0.2,\"x_max\":1.6,"
         "\"dx\":0.1,\"level\":0.3,\"times\":[0.13,0.27]}]'"
-        " --set 'figure.times=[0.1]' --set output.frames=false --no-video --quiet";
+        " --set 'figure.times=[0.1]' --no-video --quiet";
     ASSERT_EQ(run_isph(dir, scene + " --out " + quoted((dir / "ref").string())).exit_code, 0);
     ASSERT_EQ(run_isph(dir, scene + " --out " + quoted((dir / "part").string()) +
                                 " --end-time 0.2 --checkpoint-every 0.2")

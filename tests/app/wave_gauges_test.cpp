@@ -47,14 +47,11 @@ TEST(WaveGauges, CoarseSolitaryWaveHasItsHeightAndCelerity) {
     const std::string scene = std::string(ISPH_SOURCE_DIR) + "/scenes/wave_paddle.json";
     const std::string args =
         testing::quoted(scene) + " --out " + testing::quoted(dir.string()) +
-        " --quiet --set d0=0.02 --set wave.H_over_d=0.3 --set time.end=3.2"
-        " --set 'domain.max=[5.3, 1.6]' --set 'fluid.0.box.max=[5.0, 0.3]'"
-        " --set 'walls.0.max=[5.0, 1.2]' --set 'walls.1.min=[4.7, 0.0]'"
-        " --set 'walls.1.max=[5.0, 1.0]' --set walls.1.toe_x=4.7"
+        " --quiet --set wave.H_over_d=0.3 --set time.end=3.2" + testing::short_paddle_tank("5", "4.7") +
         " --set 'probes=[{\"type\":\"wave_gauge\",\"name\":\"g1\",\"x\":1.0,\"level\":0.3},"
         "{\"type\":\"wave_gauge\",\"name\":\"g2\",\"x\":2.0,\"level\":0.3},"
         "{\"type\":\"wave_gauge\",\"name\":\"g3\",\"x\":3.0,\"level\":0.3}]'"
-        " --set 'figure.times=[1.0]' --set output.frames=false --set output.video=false";
+        " --set 'figure.times=[1.0]' --set output.video=false";
     const testing::CommandResult r = testing::run_isph(dir, args);
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const nlohmann::json run = nlohmann::json::parse(testing::read_text(dir / "run.json"));
@@ -87,10 +84,8 @@ TEST(WaveGauges, OneAndTwoThreadsGiveTheSameWave) {
     const auto dir = testing::fresh_dir("wave_gauges_threads");
     const std::string scene =
         testing::quoted(std::string(ISPH_SOURCE_DIR) + "/scenes/wave_paddle.json") +
-        " --quiet --set d0=0.02 --set wave.H_over_d=0.6 --set time.end=0.4"
-        " --set 'domain.max=[2.3, 1.6]' --set 'fluid.0.box.max=[2.0, 0.3]'"
-        " --set 'walls.0.max=[2.0, 1.2]' --set 'walls.1.min=[1.7, 0.0]'"
-        " --set 'walls.1.max=[2.0, 1.0]' --set walls.1.toe_x=1.7"
+        " --quiet --set wave.H_over_d=0.6 --set time.end=0.4" + testing::short_paddle_tank("2", "1.7") +
+        " --set output.frames=true"  // the frames' hashes are compared too
         " --set 'probes=[{\"type\":\"wave_gauge\",\"name\":\"g\",\"x\":0.8,\"level\":0.3},"
         "{\"type\":\"run_up\",\"name\":\"r\",\"x\":1.7,\"level\":0.3}]'"
         " --set 'figure.times=[0.1]' --set output.video=false";
@@ -102,6 +97,7 @@ TEST(WaveGauges, OneAndTwoThreadsGiveTheSameWave) {
     const nlohmann::json a = nlohmann::json::parse(testing::read_text(dir / "1" / "run.json"));
     const nlohmann::json b = nlohmann::json::parse(testing::read_text(dir / "2" / "run.json"));
     EXPECT_EQ(a.at("final_state_hash"), b.at("final_state_hash"));
+    EXPECT_FALSE(a.at("final_image_hash").is_null());
     EXPECT_EQ(a.at("final_image_hash"), b.at("final_image_hash"));
     EXPECT_EQ(a.at("threads"), 1);
     EXPECT_EQ(b.at("threads"), 2);
