@@ -19,7 +19,13 @@ struct QuinticKernel {
         else if constexpr (D == 2) return 7.0 / (478.0 * std::numbers::pi);
         else return 1.0 / (120.0 * std::numbers::pi);
     }
-    Real alpha_d() const { return norm_unit() / std::pow(h, D); }
+    // h^D by multiplication: std::pow here was a fifth of a 3D step (it runs once a pair)
+    Real alpha_d() const {
+        Real hd = h;
+        if constexpr (D >= 2) hd *= h;
+        if constexpr (D == 3) hd *= h;
+        return norm_unit() / hd;
+    }
     Real support() const { return 3.0 * h; }
 
     /// W(r), eq. (2.11).
