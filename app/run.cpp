@@ -569,7 +569,7 @@ class Driver {
                                                     static_cast<int>(prm_.bodies.size()));
             const render::Frame frame =
                 render::build_frame<D>(settings_, state_, *range_, body_outlines(), density,
-                                       moving_wall_outlines());
+                                       moving_wall_outlines(), prm_.bodies);
             const render::Image image = renderer_->draw(frame);
             final_hash_ = render::image_hash(image);
             frame_hashes_.push_back(final_hash_);
@@ -639,9 +639,10 @@ class Driver {
         return out;
     }
 
-    // each body's box at its current pose, in x-y
+    // each body's box at its current pose, in x-y (2D; a 3D frame draws the bodies' meshes)
     render::BodyOutlines body_outlines() const {
         render::BodyOutlines out;
+        if (D != 2) return out;
         for (std::size_t b = 0; b < prm_.bodies.size(); ++b) {
             std::vector<std::array<float, 2>> poly;
             for (const Vec<D>& c : body_corners<D>(prm_.bodies[b], state_.bodies[b]))

@@ -6,7 +6,10 @@
 #include <numeric>
 #include <vector>
 
+#include "body_mesh.hpp"
+#include "camera.hpp"
 #include "colormap.hpp"
+#include "plot_layout.hpp"
 #include "surface_line.hpp"
 
 namespace isph::render {
@@ -27,6 +30,86 @@ std::string color_label(ColorBy by, bool auto_range) {
     }
     return "";
 }
+
+std::vector<Segment3> box_edges(const Vec3f& lo, const Vec3f& hi, Rgba color) {
+    std::vector<Segment3> out;
+    for (int a = 0; a < 3; ++a) {
+        // the four edges along axis a, at the corners of the other two
+        const int u = (a + 1) % 3, v = (a + 2) % 3;
+        for (int k = 0; k < 4; ++k) {
+            Vec3f p = lo, q = hi;
+            p[u] = q[u] = (k & 1) ? hi[u] : lo[u];
+            p[v] = q[v] = (k & 2) ? hi[v] : lo[v];
+            out.push_back({p, q, color});
+        }
+    }
+    return out;
+}
+
+namespace {
+
+Vec3f to_vec3f(const Vec3d& v) {
+    return {static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2])};
+}
+
+// the 3D half of frame_settings(): camera, clip plane, sphere size and wall edges
+void settings_3d(const SceneSpec& spec, FrameSettings& f) {
+    const RenderSpec& rs = spec.render;
+    f.is_3d = true;
+    f.sphere_radius = static_cast<float>(0.5 * spec.d0);
+    if (rs.has_camera) {
+        f.camera = {to_vec3f(rs.camera_eye), to_vec3f(rs.camera_target), to_vec3f(rs.camera_up),
+                    static_cast<float>(rs.camera_fov)};
+    } else {
+        // the plot area of this image size, with text about 0.55 em per character
+        Frame probe;
+        probe.is_3d = true;
+        probe.title = f.title;
+        probe.time_label = time_label(0.0);
+        probe.colorbar.label = color_label(f.color_by, f.auto_range);
+        probe.colorbar.vmin = rs.auto_range ? 0.0 : rs.vmin;
+        probe.colorbar.vmax = rs.auto_range ? 1000.0 : rs.vmax;
+        const int w = round_up_even(f.width), h = round_up_even(f.height);
+        const PlotLayout L = plot_layout(probe, w, h, [](const std::string& t, int px) {
+            return static_cast<int>(0.55 * px * static_cast<double>(t.size()));
+        });
+        const float aspect =
+            std::max(1.0f, L.plot_area.width()) / std::max(1.0f, L.plot_area.height());
+        const BoxSpec& box = rs.has_view ? rs.view : spec.domain;
+        f.camera = fit_camera(to_vec3f(box.min), to_vec3f(box.max), {0, 1, 0}, 30.0f, aspect);
+    }
+    if (rs.has_clip) f.clip = ClipPlane{to_vec3f(rs.clip_point), to_vec3f(rs.clip_normal)};
+    f.wall_geometry = rs.walls == "geometry" && !spec.walls.empty();
+    if (!f.wall_geometry) return;
+    for (const WallSpec& w : spec.walls) {
+        if (w.motion != "fixed") continue;  // a moving wall in 3D is not drawn
+        const Vec3f lo = to_vec3f(w.box.min), hi = to_vec3f(w.box.max);
+        if (w.type == "slope") {
+            // the wedge under the slope's line: a triangle at each end in z, joined
+            const float toe = static_cast<float>(w.toe_x);
+            const float top = static_cast<float>(
+                std::min(w.box.max[1],
+                         w.box.min[1] + (w.box.max[0] - w.toe_x) *
+                                            std::tan(w.angle * 3.14159265358979323846 / 180.0)));
+            const std::array<std::array<float, 2>, 3> tri = {
+                {{toe, lo[1]}, {hi[0], lo[1]}, {hi[0], top}}};
+            for (int k = 0; k < 3; ++k) {
+                const auto& a = tri[k];
+                const auto& b = tri[(k + 1) % 3];
+                for (float z : {lo[2], hi[2]})
+                    f.wall_edges.push_back({{a[0], a[1], z}, {b[0], b[1], z}, kEdgeColor});
+                f.wall_edges.push_back({{a[0], a[1], lo[2]}, {a[0], a[1], hi[2]}, kEdgeColor});
+            }
+        } else {
+            for (const Segment3& e : box_edges(lo, hi, kEdgeColor)) f.wall_edges.push_back(e);
+        }
+    }
+    // lines as heavy at 1080p as at 480p, relative to the picture
+    const float width = std::max(1.5f, 0.0025f * static_cast<float>(f.height));
+    for (Segment3& e : f.wall_edges) e.width_px = width;
+}
+
+}  // namespace
 
 FrameSettings frame_settings(const SceneSpec& spec) {
     FrameSettings f;
@@ -69,6 +152,7 @@ FrameSettings frame_settings(const SceneSpec& spec) {
             }
         }
     }
+    if (spec.dimension == 3) settings_3d(spec, f);
     return f;
 }
 
@@ -143,32 +227,38 @@ std::string time_label(double t) {
     return buf;
 }
 
-template <int D>
-Frame build_frame(const FrameSettings& settings, const SimState<D>& s, const PressureRange& range,
-                  const BodyOutlines& bodies, std::span<const Real> density,
-                  const BodyOutlines& moving_walls) {
-    const Particles<D>& pa = s.particles;
+namespace {
+
+// what 2D and 3D frames share: size, view box, title, time, colour bar
+Frame frame_header(const FrameSettings& settings, double time, const PressureRange& range) {
     Frame f;
     f.width = settings.width;
     f.height = settings.height;
     f.view_min[0] = settings.view_min[0], f.view_min[1] = settings.view_min[1];
     f.view_max[0] = settings.view_max[0], f.view_max[1] = settings.view_max[1];
     f.title = settings.title;
-    f.time_label = time_label(s.time);
+    f.time_label = time_label(time);
     f.colorbar.colormap = settings.colormap;
     f.colorbar.vmin = range.vmin;
     f.colorbar.vmax = range.vmax;
     f.colorbar.label = color_label(settings.color_by, settings.auto_range);
+    return f;
+}
+
+Frame build_frame_2d(const FrameSettings& settings, const SimState<2>& s,
+                     const PressureRange& range, const BodyOutlines& bodies,
+                     std::span<const Real> density, const BodyOutlines& moving_walls) {
+    constexpr int D = 2;
+    const Particles<D>& pa = s.particles;
+    Frame f = frame_header(settings, s.time, range);
     const bool by_body = settings.color_by == ColorBy::Body;
 
-    // draw order: walls, then everything else (in 3D back to front along z, nearest last)
+    // draw order: walls, then everything else
     std::vector<Index> order(pa.size());
     std::iota(order.begin(), order.end(), Index{0});
     std::stable_sort(order.begin(), order.end(), [&](Index a, Index b) {
         const bool wa = pa.kind[a] == Kind::Wall, wb = pa.kind[b] == Kind::Wall;
-        if (wa != wb) return wa;
-        if constexpr (D == 3) return pa.x[a][2] < pa.x[b][2];
-        return false;
+        return wa && !wb;
     });
 
     const double span = range.vmax - range.vmin;
@@ -237,18 +327,74 @@ Frame build_frame(const FrameSettings& settings, const SimState<D>& s, const Pre
     return f;
 }
 
+Frame build_frame_3d(const FrameSettings& settings, const SimState<3>& s,
+                     const PressureRange& range, std::span<const Real> density,
+                     std::span<const BodyModel<3>> models) {
+    const Particles<3>& pa = s.particles;
+    Frame f = frame_header(settings, s.time, range);
+    f.is_3d = true;
+    f.camera = settings.camera;
+    f.clip = settings.clip;
+    f.segments = settings.wall_edges;
+    const bool by_body = settings.color_by == ColorBy::Body;
+    const double span = range.vmax - range.vmin;
+    auto mapped = [&](double v) {
+        return colormap_rgba(settings.colormap, span > 0 ? (v - range.vmin) / span : 0.0);
+    };
+    const bool meshes = !models.empty() && models.size() == s.bodies.size();
+    const float r = settings.sphere_radius;
+    f.spheres.reserve(pa.size());
+    for (std::size_t i = 0; i < pa.size(); ++i) {
+        Rgba c = kWallColor;
+        if (pa.kind[i] == Kind::Wall && settings.wall_geometry) continue;  // drawn as edges
+        if (pa.kind[i] == Kind::Solid) {
+            if (meshes) continue;  // drawn as meshes below
+            c = by_body ? mapped(pa.body[i]) : kSolidColor;
+        }
+        if (pa.kind[i] == Kind::Fluid)
+            c = by_body
+                    ? kFluidNeutral
+                    : mapped(color_value<3>(settings.color_by, pa, static_cast<Index>(i), density));
+        const Vec<3>& x = pa.x[i];
+        f.spheres.push_back(
+            {static_cast<float>(x[0]), static_cast<float>(x[1]), static_cast<float>(x[2]), r, c});
+    }
+    if (meshes) {
+        for (std::size_t b = 0; b < models.size(); ++b) {
+            f.meshes.push_back(body_mesh(models[b], s.bodies[b]));
+            f.meshes.back().color = by_body ? mapped(static_cast<double>(b)) : kBodyFill;
+        }
+    }
+    return f;
+}
+
+}  // namespace
+
+template <int D>
+Frame build_frame(const FrameSettings& settings, const SimState<D>& s, const PressureRange& range,
+                  const BodyOutlines& bodies, std::span<const Real> density,
+                  const BodyOutlines& moving_walls, std::span<const BodyModel<D>> body_models) {
+    if constexpr (D == 3) {
+        return build_frame_3d(settings, s, range, density, body_models);
+    } else {
+        return build_frame_2d(settings, s, range, bodies, density, moving_walls);
+    }
+}
+
 template PressureRange auto_pressure_range<2>(const Particles<2>&);
 template PressureRange auto_pressure_range<3>(const Particles<3>&);
 template Frame build_frame<2>(const FrameSettings&, const SimState<2>&, const PressureRange&,
-                              const BodyOutlines&, std::span<const Real>,
-                              const BodyOutlines&);
+                              const BodyOutlines&, std::span<const Real>, const BodyOutlines&,
+                              std::span<const BodyModel<2>>);
 template Frame build_frame<3>(const FrameSettings&, const SimState<3>&, const PressureRange&,
-                              const BodyOutlines&, std::span<const Real>,
-                              const BodyOutlines&);
+                              const BodyOutlines&, std::span<const Real>, const BodyOutlines&,
+                              std::span<const BodyModel<3>>);
 template double color_value<2>(ColorBy, const Particles<2>&, Index, std::span<const Real>);
 template double color_value<3>(ColorBy, const Particles<3>&, Index, std::span<const Real>);
-template PressureRange auto_color_range<2>(ColorBy, const Particles<2>&, std::span<const Real>, int);
-template PressureRange auto_color_range<3>(ColorBy, const Particles<3>&, std::span<const Real>, int);
+template PressureRange auto_color_range<2>(ColorBy, const Particles<2>&, std::span<const Real>,
+                                           int);
+template PressureRange auto_color_range<3>(ColorBy, const Particles<3>&, std::span<const Real>,
+                                           int);
 template PressureRange run_color_range<2>(const RenderSpec&, const Particles<2>&,
                                           std::span<const Real>, int);
 template PressureRange run_color_range<3>(const RenderSpec&, const Particles<3>&,

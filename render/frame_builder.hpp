@@ -2,6 +2,7 @@
 // SimState -> Frame: the pure half of rendering (MuJoCo's mjv_updateScene). No GL here, so the
 // draw list can be tested without a context; GlRenderer::draw() turns it into pixels.
 #include <array>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -35,6 +36,15 @@ struct FrameSettings {
     // walls that are not rectangles (a slope), as filled grey polygons [m]
     std::vector<std::vector<std::array<float, 2>>> wall_polygons;
     bool surface_line = false;  // the free surface as a line (render.free_surface_line)
+
+    // 3D (a scene of dimension 3): a perspective view, see Frame::is_3d
+    bool is_3d = false;
+    Camera camera;                  // render.camera, else fit_camera() to render.view / domain
+    std::optional<ClipPlane> clip;  // render.clip
+    float sphere_radius = 0.0f;     // fluid sphere radius [m]: 0.5 d0
+    // the edges of the fixed "tank" and "box" walls (12 each) and "slope" wedges (9) [m];
+    // walls are drawn as these lines, not as particles (render.walls "geometry")
+    std::vector<Segment3> wall_edges;
 };
 
 /// Colour bar label, e.g. "p [Pa]", "|u| [m/s]"; an automatic range is stated on it
@@ -42,7 +52,13 @@ struct FrameSettings {
 std::string color_label(ColorBy by, bool auto_range);
 
 /// The settings of `spec`: view = render.view if given, else the domain (x-y of a 3D scene).
+/// A 3D scene without render.camera gets fit_camera() of that box (render.view, else the
+/// domain) with y up, from 30 degrees to the right (+x) of the front (+z) and 25 degrees above,
+/// for the plot area's aspect as it will roughly be (the tick labels are not known yet).
 FrameSettings frame_settings(const SceneSpec& spec);
+
+/// The 12 edges of the box [lo, hi] (the x edges, then y, then z).
+std::vector<Segment3> box_edges(const Vec3f& lo, const Vec3f& hi, Rgba color);
 
 /// Pressure mapped to the two ends of the colour map [Pa].
 struct PressureRange {
@@ -78,23 +94,30 @@ PressureRange run_color_range(const RenderSpec& spec, const Particles<D>& pa,
 /// "t = 0.250 s"
 std::string time_label(double t);
 
-/// The draw list of one output: wall particles as grey discs, then solid particles, then fluid
-/// particles as discs coloured by pressure (clamped to `range`), a colour bar "p [Pa]" over
-/// `range`, the scene name as title and the time label. A 3D state is shown as its x-y
-/// projection (walls first, then the rest back to front by z).
 /// Body outlines in world coordinates [m], one closed polygon per body (from its geometry and
 /// pose, see sim/rigid_body.hpp body_corners()).
 using BodyOutlines = std::vector<std::vector<std::array<float, 2>>>;
 
+/// The draw list of one output: wall particles as grey discs, then solid particles, then fluid
+/// particles as discs coloured by pressure (clamped to `range`), a colour bar "p [Pa]" over
+/// `range`, the scene name as title and the time label.
 /// In 2D the bodies are drawn from `bodies` (a dark line with a light fill) instead of as
-/// particles; in 3D, until the 3D renderer exists, as particles.
+/// particles.
 /// Fluid discs are coloured by settings.color_by (`density`: the summation density per particle,
 /// needed only for ColorBy::Density); ColorBy::Body paints the fluid a neutral blue and fills each
 /// body with the colour of its id.
+/// In 3D (D == 3) the frame is a perspective view (Frame::is_3d) from settings.camera: each fluid
+/// particle a sphere of settings.sphere_radius coloured as above, in particle order; the walls
+/// as settings.wall_edges (wall particles are not drawn; with render.walls "particles" they are
+/// grey spheres); each body of `body_models` (with its pose in s.bodies) a shaded mesh
+/// (body_mesh(), kBodyFill or its id's colour), its particles not drawn (without body_models:
+/// grey spheres); settings.clip as the frame's clip plane. `bodies` and `moving_walls` are not
+/// used in 3D, `body_models` not in 2D.
 template <int D>
 Frame build_frame(const FrameSettings& settings, const SimState<D>& s, const PressureRange& range,
                   const BodyOutlines& bodies = {}, std::span<const Real> density = {},
-                  const BodyOutlines& moving_walls = {});
+                  const BodyOutlines& moving_walls = {},
+                  std::span<const BodyModel<D>> body_models = {});
 
 inline constexpr Rgba kWallColor{150, 150, 150, 255};
 inline constexpr Rgba kSolidColor{90, 90, 90, 255};
@@ -102,5 +125,6 @@ inline constexpr Rgba kBodyLine{30, 30, 30, 255};
 inline constexpr Rgba kBodyFill{215, 200, 170, 255};
 inline constexpr Rgba kFluidNeutral{120, 170, 220, 255};  // fluid when colouring by body
 inline constexpr Rgba kSurfaceLine{20, 40, 110, 255};     // the free-surface line
+inline constexpr Rgba kEdgeColor{70, 70, 70, 255};        // 3D tank edges
 
 }  // namespace isph::render

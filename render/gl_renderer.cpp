@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "colormap.hpp"
+#include "gl_renderer_3d.hpp"
 #include "osmesa_context.hpp"
 #include "text_overlay.hpp"
 
@@ -231,6 +232,30 @@ void draw_colorbar(const Colorbar& cb, const PlotLayout& L, Rgba ink, Batch& bat
     batch.draw();
 }
 
+// the 2D view: rects, discs, outlines clipped to the letterboxed view
+void draw_world_2d(const Frame& frame, const PlotLayout& L, int height, Batch& batch) {
+    glEnable(GL_SCISSOR_TEST);
+    scissor_to(L.view, height);
+    batch.v.reserve(6 * std::max(frame.rects.size(), frame.discs.size()));
+    for (const Rect& r : frame.rects) {
+        const auto a = L.to_pixel(r.x0, r.y0);
+        const auto b = L.to_pixel(r.x1, r.y1);
+        batch.rect(std::min(a[0], b[0]), std::min(a[1], b[1]), std::max(a[0], b[0]),
+                   std::max(a[1], b[1]), r.color);
+    }
+    batch.draw();
+    for (const Disc& d : frame.discs) {
+        const auto c = L.to_pixel(d.x, d.y);
+        batch.disc(c[0], c[1], d.radius * L.px_per_m, d.color);
+    }
+    batch.draw();
+    for (const Polyline& line : frame.outlines) {
+        draw_outline(line, L, batch);
+        batch.draw();
+    }
+    glDisable(GL_SCISSOR_TEST);
+}
+
 }  // namespace
 
 GlRenderer::GlRenderer(int width, int height)
@@ -242,6 +267,7 @@ GlRenderer::GlRenderer(int width, int height)
 
 GlRenderer::~GlRenderer() {
     context_->make_current();
+    view3d_.reset();
     glDeleteProgram(program_);
 }
 
@@ -298,6 +324,10 @@ void GlRenderer::draw_geometry(const Frame& frame, const PlotLayout& L) {
     glClearColor(bg[0] / 255.0f, bg[1] / 255.0f, bg[2] / 255.0f, bg[3] / 255.0f);
     glClearStencil(0);
     glClear(GL_COLOR_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+    if (frame.is_3d) {
+        if (!view3d_) view3d_ = std::make_unique<Renderer3d>();
+        view3d_->draw(frame, L.plot_area, width_, height_);
+    }
 
     glUseProgram(program_);
     glUniform2f(glGetUniformLocation(program_, "u_size"), static_cast<float>(width_),
@@ -306,29 +336,9 @@ void GlRenderer::draw_geometry(const Frame& frame, const PlotLayout& L) {
     glEnable(GL_BLEND);
     glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
 
-    // world geometry, clipped to the letterboxed view: walls, particles, body outlines
-    glEnable(GL_SCISSOR_TEST);
-    scissor_to(L.view, height_);
+    // 2D world geometry (a 3D frame's view is already drawn), then the colour bar
     Batch batch;
-    batch.v.reserve(6 * std::max(frame.rects.size(), frame.discs.size()));
-    for (const Rect& r : frame.rects) {
-        const auto a = L.to_pixel(r.x0, r.y0);
-        const auto b = L.to_pixel(r.x1, r.y1);
-        batch.rect(std::min(a[0], b[0]), std::min(a[1], b[1]), std::max(a[0], b[0]),
-                   std::max(a[1], b[1]), r.color);
-    }
-    batch.draw();
-    for (const Disc& d : frame.discs) {
-        const auto c = L.to_pixel(d.x, d.y);
-        batch.disc(c[0], c[1], d.radius * L.px_per_m, d.color);
-    }
-    batch.draw();
-    for (const Polyline& line : frame.outlines) {
-        draw_outline(line, L, batch);
-        batch.draw();
-    }
-    glDisable(GL_SCISSOR_TEST);
-
+    if (!frame.is_3d) draw_world_2d(frame, L, height_, batch);
     if (L.has_colorbar) draw_colorbar(frame.colorbar, L, ink_for(frame.background), batch);
 
     for (GLuint a : {kPos, kLocal, kRadius, kColor}) glDisableVertexAttribArray(a);

@@ -12,6 +12,7 @@ namespace isph::render {
 
 class OsmesaContext;
 class TextOverlay;
+class Renderer3d;
 
 /// Off-screen renderer for one image size. Owns its GL context, shader and font, so create it
 /// once and call draw() per frame. Not thread-safe; one instance per thread.
@@ -26,8 +27,11 @@ class GlRenderer {
 
     /// Renders `frame` (its width/height rounded up to even must equal this renderer's size,
     /// else std::invalid_argument): rects, then discs, then outlines, then the colour bar,
-    /// all clipped to the letterboxed view except the bar; then the text. Deterministic: the
-    /// same frame on the same renderer string gives the same pixels.
+    /// all clipped to the letterboxed view except the bar; then the text. A 3D frame
+    /// (Frame::is_3d) shows instead its meshes, spheres and segments in perspective from its
+    /// camera, filling the plot area (supersampled, see gl_renderer_3d.hpp), with the same
+    /// colour bar and text. Deterministic: the same frame on the same renderer string gives
+    /// the same pixels.
     Image draw(const Frame& frame);
 
     /// The layout draw() uses for `frame` (for tests and for placing annotations).
@@ -46,7 +50,8 @@ class GlRenderer {
     int width_ = 0, height_ = 0;
     std::unique_ptr<OsmesaContext> context_;
     std::unique_ptr<TextOverlay> text_;
-    unsigned int program_ = 0;  // GLuint: the one anti-aliasing shader program
+    unsigned int program_ = 0;  // GLuint: the one anti-aliasing shader program of the 2D view
+    std::unique_ptr<Renderer3d> view3d_;  // the 3D view's shaders, made on the first 3D frame
 };
 
 }  // namespace isph::render

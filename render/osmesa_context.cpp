@@ -20,7 +20,8 @@ OsmesaContext::OsmesaContext(int width, int height) : width_(width), height_(hei
                                     std::to_string(width) + "x" + std::to_string(height));
     }
     // compatibility profile: GLSL 1.20 shaders plus client-side vertex arrays keep the
-    // renderer short; the stencil buffer fills non-convex outlines
+    // renderer short; the stencil buffer fills non-convex outlines. No depth buffer: the 3D
+    // view draws into its own supersampled framebuffer with one (gl_renderer_3d.cpp)
     const int attribs[] = {OSMESA_FORMAT,
                            OSMESA_RGBA,
                            OSMESA_DEPTH_BITS,

@@ -1,6 +1,8 @@
 #pragma once
-// RAII off-screen Mesa context with its own RGBA8 colour buffer and an 8-bit stencil buffer.
-// With gl_renderer.cpp, osmesa_context.cpp is the only file that includes GL headers.
+// RAII off-screen Mesa context with its own RGBA8 colour buffer and an 8-bit stencil buffer (no
+// depth buffer: the 3D view has its own off-screen framebuffer).
+// With gl_renderer.cpp and gl_renderer_3d.cpp, osmesa_context.cpp is the only file that includes
+// GL headers.
 #include <string>
 #include <vector>
 

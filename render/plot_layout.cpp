@@ -21,7 +21,7 @@ int round_up_even(int n) {
 PlotLayout plot_layout(const Frame& frame, int width, int height, const TextWidthFn& text_width) {
     const float wx = frame.view_max[0] - frame.view_min[0];
     const float wy = frame.view_max[1] - frame.view_min[1];
-    if (!(std::isfinite(wx) && std::isfinite(wy) && wx > 0 && wy > 0)) {
+    if (!frame.is_3d && !(std::isfinite(wx) && std::isfinite(wy) && wx > 0 && wy > 0)) {
         throw std::invalid_argument("Frame view box must have view_max > view_min on both axes");
     }
 
@@ -80,6 +80,12 @@ PlotLayout plot_layout(const Frame& frame, int width, int height, const TextWidt
         L.colorbar_label_x =
             std::max(0, std::min(static_cast<int>(L.colorbar.x0), width - L.margin - w));
         L.time_label_right = std::min(L.time_label_right, L.colorbar_label_x - L.margin);
+    }
+
+    // 3D: the perspective view fills the plot area (the camera decides what is in it)
+    if (frame.is_3d) {
+        L.view = L.plot_area;
+        return L;
     }
 
     // letterbox: the largest scale at which the whole world box fits, centred in the area

@@ -35,7 +35,8 @@ struct PlotLayout {
     int title_x = 0;                   // left edge of the title [px]
     int time_label_right = 0;          // right edge of the time label [px], clear of the bar label
     PixelBox plot_area;                // space for the world view, left of the colour bar
-    PixelBox view;                     // Frame::view_min/max mapped into plot_area, aspect kept
+    PixelBox view;                     // Frame::view_min/max mapped into plot_area, aspect kept;
+                                       // a 3D frame: the plot area (to_pixel() is then unused)
     float px_per_m = 1;                // world -> pixel scale [px/m], the same on both axes
     float world_x0 = 0, world_y0 = 0;  // Frame::view_min [m], the view's lower-left corner
     bool has_colorbar = false;
@@ -55,7 +56,7 @@ struct PlotLayout {
 using TextWidthFn = std::function<int(const std::string& text, int pixel_size)>;
 
 /// Lays out `frame` in an image of width x height pixels (already even). Throws
-/// std::invalid_argument if the view box is empty or not finite.
+/// std::invalid_argument if the view box of a 2D frame is empty or not finite.
 PlotLayout plot_layout(const Frame& frame, int width, int height, const TextWidthFn& text_width);
 
 /// `n` rounded up to the next even number (H.264 yuv420p needs even sizes); n must be >= 1.

@@ -17,13 +17,23 @@ enum class BodyMotion {
     Prescribed,  // velocity and angular velocity given by the scene
 };
 
+/// Geometry of a body, in its own frame about its centre.
+enum class BodyShape {
+    Box,       // |q_d| <= half_extent[d]
+    Cylinder,  // circle of `radius` in the x-y plane (2D); in 3D its axis along the body's z,
+               // |q_z| <= half_extent[2] (half the length)
+};
+
 template <int D>
 struct BodyModel {
     using Rot = Rotation<D>;
     std::string name;
     BodyMotion motion = BodyMotion::Free;
     Real density = 0;                    // [kg/m^3]
-    Vec<D> half_extent = Vec<D>::Zero(); // geometry: a box about the centre, in the body frame [m]
+    BodyShape shape = BodyShape::Box;
+    Vec<D> half_extent = Vec<D>::Zero(); // the box about the centre, body frame; a cylinder's
+                                         // bounding box (radius, radius[, length/2]) [m]
+    Real radius = 0;                     // cylinder only [m]
     std::vector<Index> particles;        // its Kind::Solid particles, in index order
     std::vector<Vec<D>> q_body;          // eq. (2.18) at the initial pose (body frame) [m]
     Real friction = 0.5;                 // Coulomb coefficient of the contact with walls [-]

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 namespace isph {
 
@@ -36,7 +37,15 @@ void body_gravity(const Params<D>& prm, const Particles<D>& pa, const NeighbourL
     const Vec<D> up = gn > 0 ? Vec<D>(-prm.g / gn) : Vec<D>::UnitY();
     for (const BodyModel<D>& model : prm.bodies) {
         if (!prm.hydrostatic_bodies) {
-            for (Index i : model.particles) { g_body[i] = prm.g; dry[i] = 0; }
+            // the passive solid: all wet while any fluid is within its particles' reach, else
+            // all dry (then the PPE does not give its rows the hydrostatic gradient of a body in
+            // water, which in the air made a spurious internal pressure and a net force, 4e-4 of
+            // its weight, measured in 3D free fall)
+            bool touches = false;
+            for (Index i : model.particles)
+                for (Index k = nb.begin(i); k < nb.end(i) && !touches; ++k)
+                    touches = pa.kind[nb.j[k]] == Kind::Fluid;
+            for (Index i : model.particles) { g_body[i] = prm.g; dry[i] = !touches; }
             continue;
         }
         // waterline: the highest fluid particle within the support of one of the body's
@@ -103,7 +112,11 @@ void move_rigid_bodies(const Params<D>& prm, std::vector<BodyState<D>>& states, 
         st.force = (P - model.mass * st.velocity) / dt - G;
         st.torque = (L - Rot::apply(I, st.omega)) / dt - LG;
         const Vec<D> T_free = st.velocity + dt * (st.force / model.mass + prm.g);
-        const typename Rot::Omega w_free = Rot::solve(I, Rot::apply(I, st.omega) + dt * st.torque);
+        // the angular momentum (world frame) is what the torque changes; in 3D the inertia turns
+        // with the body, so omega = I^-1 L is taken again at the new pose below (a torque-free
+        // body then keeps L exactly while omega precesses; in 2D I is a constant)
+        const typename Rot::Omega L_new = Rot::apply(I, st.omega) + dt * st.torque;
+        const typename Rot::Omega w_free = Rot::solve(I, L_new);
 
         Vec<D> T = T_free;
         typename Rot::Omega w = w_free;
@@ -126,6 +139,8 @@ void move_rigid_bodies(const Params<D>& prm, std::vector<BodyState<D>>& states, 
         // alpha = 0 nothing would push that back
         st.centre += dt * T;
         st.orientation = Rot::integrate(st.orientation, w, dt);
+        if constexpr (D == 3)
+            if (model.motion == BodyMotion::Free) w = Rot::solve(Rot::in_world(model.inertia_body, st.orientation), L_new);
         st.velocity = T;
         st.omega = w;
 
@@ -178,6 +193,39 @@ int body_wall_contact(const Params<D>& prm, std::vector<BodyState<D>>& states, P
 }
 
 template <int D>
+SurfacePoint<D> nearest_surface(const BodyModel<D>& model, const Vec<D>& q) {
+    const Vec<D>& a = model.half_extent;
+    SurfacePoint<D> sp;
+    sp.q_out = q;
+    sp.normal = Vec<D>::Zero();
+    Real depth_end = std::numeric_limits<Real>::infinity();  // below a flat face (box, end caps)
+    int d_end = 0;
+    if (model.shape == BodyShape::Box) {
+        depth_end = (a - q.cwiseAbs()).minCoeff(&d_end);
+    } else if constexpr (D == 3) {
+        d_end = 2;
+        depth_end = a[2] - std::abs(q[2]);
+    }
+    if (model.shape == BodyShape::Cylinder) {
+        // the curved side: radially out in the cross-section (x-y)
+        Vec<D> radial = q;
+        if constexpr (D == 3) radial[2] = 0;
+        const Real rho = radial.norm();
+        const Real depth_side = model.radius - rho;
+        if (depth_side <= depth_end) {
+            sp.depth = depth_side;
+            sp.normal = rho > 0 ? Vec<D>(radial / rho) : Vec<D>(Vec<D>::UnitX());
+            sp.q_out = q + depth_side * sp.normal;
+            return sp;
+        }
+    }
+    sp.depth = depth_end;
+    sp.normal[d_end] = q[d_end] > 0 ? 1 : -1;
+    sp.q_out[d_end] = sp.normal[d_end] * a[d_end];
+    return sp;
+}
+
+template <int D>
 Index keep_fluid_out_of_bodies(const Params<D>& prm, const std::vector<BodyState<D>>& states,
                                Particles<D>& pa) {
     using Rot = Rotation<D>;
@@ -187,25 +235,18 @@ Index keep_fluid_out_of_bodies(const Params<D>& prm, const std::vector<BodyState
         const BodyModel<D>& model = prm.bodies[b];
         const BodyState<D>& st = states[b];
         const Mat<D> R = Rot::matrix(st.orientation);
-        const Vec<D>& a = model.half_extent;
-        const Real reach = a.norm();
+        const Real reach = model.half_extent.norm();
         // each particle is changed by its own data only: the order does not matter
         moved += static_cast<Index>(fixed_order_sum(n, [&](Index i) -> Real {
             if (pa.kind[i] != Kind::Fluid || (pa.x[i] - st.centre).norm() > reach) return 0.0;
             const Vec<D> q = R.transpose() * (pa.x[i] - st.centre);
-            // depth below the box surface on every axis; a particle within d0/2 of it is in
-            // contact (its disc touches the outer layer), one deeper has crossed that layer
-            const Vec<D> depth = a - q.cwiseAbs();
-            if (depth.minCoeff() <= 0.5 * prm.d0) return 0.0;
-            int d = 0;
-            depth.minCoeff(&d);  // the nearest face
-            Vec<D> n_body = Vec<D>::Zero();
-            n_body[d] = q[d] > 0 ? 1 : -1;
-            Vec<D> q_out = q;
-            q_out[d] = n_body[d] * a[d];
-            pa.x[i] = st.centre + R * q_out;
-            const Vec<D> nrm = R * n_body;
-            const Vec<D> u_wall = st.velocity + Rot::velocity(st.omega, R * q_out);
+            // depth below the body's surface; a particle within d0/2 of it is in contact (its
+            // disc touches the outer layer), one deeper has crossed that layer
+            const SurfacePoint<D> sp = nearest_surface<D>(model, q);
+            if (sp.depth <= 0.5 * prm.d0) return 0.0;
+            pa.x[i] = st.centre + R * sp.q_out;
+            const Vec<D> nrm = R * sp.normal;
+            const Vec<D> u_wall = st.velocity + Rot::velocity(st.omega, R * sp.q_out);
             const Real into = (pa.u[i] - u_wall).dot(nrm);
             if (into < 0) pa.u[i] -= into * nrm;
             return 1.0;
@@ -220,6 +261,15 @@ std::vector<Vec<D>> body_corners(const BodyModel<D>& model, const BodyState<D>& 
     const Vec<D>& a = model.half_extent;
     std::vector<Vec<D>> out;
     if constexpr (D == 2) {
+        if (model.shape == BodyShape::Cylinder) {
+            // the circle as a 96-gon: within 5e-4 R of the circle, so the outline is smooth
+            constexpr int kSides = 96;
+            for (int k = 0; k < kSides; ++k) {
+                const Real t = 2.0 * std::numbers::pi * k / kSides;
+                out.push_back(state.centre + R * Vec<2>(model.radius * std::cos(t), model.radius * std::sin(t)));
+            }
+            return out;
+        }
         const Real s[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
         for (const auto& c : s) out.push_back(state.centre + R * Vec<2>(c[0] * a[0], c[1] * a[1]));
     } else {
@@ -237,6 +287,16 @@ template <int D>
 Real body_signed_distance(const BodyModel<D>& model, const BodyState<D>& state, const Vec<D>& x) {
     const Mat<D> R = Rotation<D>::matrix(state.orientation);
     const Vec<D> q = R.transpose() * (x - state.centre);
+    if (model.shape == BodyShape::Cylinder) {
+        Vec<D> radial = q;
+        if constexpr (D == 3) radial[2] = 0;
+        const Real side = radial.norm() - model.radius;
+        if constexpr (D == 2) return side;
+        else {
+            const Eigen::Vector2d d(side, std::abs(q[2]) - model.half_extent[2]);
+            return d.cwiseMax(0.0).norm() + std::min<Real>(d.maxCoeff(), 0.0);
+        }
+    }
     const Vec<D> d = q.cwiseAbs() - model.half_extent;  // box signed distance
     const Real outside = d.cwiseMax(0.0).norm();
     const Real inside = std::min<Real>(d.maxCoeff(), 0.0);
@@ -265,5 +325,8 @@ template std::vector<Vec<2>> body_corners<2>(const BodyModel<2>&, const BodyStat
 template std::vector<Vec<3>> body_corners<3>(const BodyModel<3>&, const BodyState<3>&);
 template Real body_signed_distance<2>(const BodyModel<2>&, const BodyState<2>&, const Vec<2>&);
 template Real body_signed_distance<3>(const BodyModel<3>&, const BodyState<3>&, const Vec<3>&);
+
+template SurfacePoint<2> nearest_surface<2>(const BodyModel<2>&, const Vec<2>&);
+template SurfacePoint<3> nearest_surface<3>(const BodyModel<3>&, const Vec<3>&);
 
 }  // namespace isph

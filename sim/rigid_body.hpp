@@ -61,8 +61,19 @@ template <int D>
 Index keep_fluid_out_of_bodies(const Params<D>& prm, const std::vector<BodyState<D>>& states,
                                Particles<D>& pa);
 
+/// The nearest point of a body's surface to q (body frame, about the centre; q inside or near
+/// the body): how deep q is below it (> 0 inside) [m], that point and the outward normal there.
+template <int D>
+struct SurfacePoint {
+    Real depth = 0;
+    Vec<D> q_out;
+    Vec<D> normal;
+};
+template <int D>
+SurfacePoint<D> nearest_surface(const BodyModel<D>& model, const Vec<D>& q);
+
 /// The body's outline in the world: the corners of its box in order (2D: 4; 3D: 8, bottom face
-/// then top face).
+/// then top face); a 2D cylinder's circle as a 96-gon.
 template <int D>
 std::vector<Vec<D>> body_corners(const BodyModel<D>& model, const BodyState<D>& state);
 

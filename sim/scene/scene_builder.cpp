@@ -110,6 +110,10 @@ Params<D> make_params(const SceneSpec& spec) {
         m.density = b.density_ratio * p.rho0;
         m.friction = b.friction;
         m.half_extent = 0.5 * (to_vec<D>(b.box.max) - to_vec<D>(b.box.min));
+        if (b.shape == "cylinder") {
+            m.shape = BodyShape::Cylinder;
+            m.radius = b.radius;
+        }
         m.prescribed_velocity = to_vec<D>(b.velocity);
         if constexpr (D == 2) m.prescribed_omega = b.angular_velocity[2];
         else m.prescribed_omega = to_vec<3>(b.angular_velocity);
@@ -138,7 +142,14 @@ SimState<D> make_initial_state(const SceneSpec& spec, Params<D>& prm) {
     };
     // fluid leaves room for the bodies: no fluid node closer than d0/2 to a body's box
     auto in_body = [&](const Vec<D>& x) {
-        for (const BodySpec& b : spec.bodies) {
+        for (std::size_t k = 0; k < spec.bodies.size(); ++k) {
+            const BodySpec& b = spec.bodies[k];
+            if (b.shape == "cylinder") {
+                BodyState<D> pose;
+                pose.centre = to_vec<D>(b.centre);
+                if (body_signed_distance<D>(prm.bodies[k], pose, x) < 0.5 * d0 * (1.0 - 1e-9)) return true;
+                continue;
+            }
             const Vec<D> lo = to_vec<D>(b.box.min), hi = to_vec<D>(b.box.max);
             const Vec<D> out = (lo - x).cwiseMax(x - hi).cwiseMax(0.0);
             const bool inside = (x.array() > lo.array()).all() && (x.array() < hi.array()).all();
@@ -214,6 +225,16 @@ SimState<D> make_initial_state(const SceneSpec& spec, Params<D>& prm) {
             // spacing d0, centred in the box (a box that is not a whole number of d0 wide
             // keeps its geometry; its particles fill it to within d0/2)
             for (int d = 0; d < D; ++d) x[d] = 0.5 * (lo[d] + hi[d]) + (idx[d] - 0.5 * (cnt[d] - 1)) * d0;
+            // a cylinder keeps the nodes of its bounding box's lattice inside it (its particles'
+            // mass is then within a lattice cell's worth of rho_b times its volume)
+            const bool keep = bs.shape != "cylinder" ||
+                              body_signed_distance<D>(model, BodyState<D>{.centre = to_vec<D>(bs.centre)}, x) < 0;
+            if (!keep) {
+                int d = 0;
+                while (d < D && ++idx[d] == cnt[d]) idx[d++] = 0;
+                if (d == D) break;
+                continue;
+            }
             model.particles.push_back(static_cast<Index>(pa.size()));
             pa.add(x, to_vec<D>(bs.velocity), model.density * prm.volume, model.density,
                    Kind::Solid, static_cast<std::int32_t>(b));

@@ -179,7 +179,27 @@ BodySpec read_body(JsonReader& r, const SceneSpec& s, const std::vector<BodySpec
     for (const BodySpec& o : before)
         if (o.name == b.name)
             r.fail("name", "expected a unique body name, got \"" + b.name + "\" twice");
-    b.box = read_sized_box(r, s, 2.0, "a body");
+    if (r.has("cylinder")) {
+        // a circular cylinder: a circle in 2D, in 3D its axis along z (horizontal, as the
+        // paper's falling cylinder); kept as its bounding box for the overlap checks below
+        if (r.has("box")) r.fail("cylinder", "expected either \"box\" or \"cylinder\", not both");
+        JsonReader c = r.object("cylinder");
+        b.shape = "cylinder";
+        b.centre = c.vector("centre", dim);
+        b.radius = c.number("radius", NumberRange::at_least(s.d0));
+        if (dim == 3) b.length = c.number("length", NumberRange::at_least(2.0 * s.d0));
+        c.finish();
+        for (int k = 0; k < dim; ++k) {
+            const double half = k == 2 ? 0.5 * b.length : b.radius;
+            b.box.min[k] = b.centre[k] - half;
+            b.box.max[k] = b.centre[k] + half;
+        }
+        if (axis_outside(b.box.min, s.domain, dim) >= 0 || axis_outside(b.box.max, s.domain, dim) >= 0)
+            r.fail("cylinder", "expected a cylinder inside " + domain_text(s.domain, dim) +
+                                   ", got its bounding box " + box_text(b.box, dim));
+    } else {
+        b.box = read_sized_box(r, s, 2.0, "a body");
+    }
     b.density_ratio = r.number("density_ratio", NumberRange::open(0.0, 1000.0));
     b.motion = r.string_or("motion", b.motion, kBodyMotions);
     b.friction = r.number_or("friction", b.friction, NumberRange::closed(0.0, 10.0));
@@ -426,6 +446,47 @@ RenderSpec read_render(JsonReader& r, int dim) {
         rs.view = read_box(*view, dim);
         view->finish();
         rs.has_view = true;
+    }
+    // the 3D view: a perspective camera and a clip plane
+    for (const char* key : {"camera", "clip"}) {
+        if (dim != 3 && r.has(key))
+            r.fail(key, std::string("expected no \"") + key + "\" in a " + std::to_string(dim) +
+                            "D scene (render.camera and render.clip are for 3D scenes)");
+    }
+    if (std::optional<JsonReader> cam = r.optional_object("camera")) {
+        rs.has_camera = true;
+        rs.camera_eye = cam->vector("eye", 3);
+        rs.camera_target = cam->vector("target", 3);
+        rs.camera_up = cam->vector_or("up", rs.camera_up, 3);
+        rs.camera_fov = cam->number_or("fov", rs.camera_fov, NumberRange::open(0.0, 180.0));
+        const Vec3d& e = rs.camera_eye;
+        const Vec3d& t = rs.camera_target;
+        const Vec3d& u = rs.camera_up;
+        const Vec3d v = {t[0] - e[0], t[1] - e[1], t[2] - e[2]};
+        if (v[0] == 0 && v[1] == 0 && v[2] == 0)
+            cam->fail("target", "expected a target different from the eye " +
+                                    format_point(e, 3) + ", got the same point");
+        // |u x v| against |u| |v|: within ~1e-6 rad of the view direction counts as parallel
+        const Vec3d c = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
+                         u[0] * v[1] - u[1] * v[0]};
+        const double cc = c[0] * c[0] + c[1] * c[1] + c[2] * c[2];
+        const double uu = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
+        const double vv = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
+        if (!(cc > 1e-12 * uu * vv))
+            cam->fail("up", "expected an up direction that is non-zero and not parallel to the "
+                            "view direction target - eye = " + format_point(v, 3) + ", got " +
+                                format_point(u, 3));
+        cam->finish();
+    }
+    if (std::optional<JsonReader> clip = r.optional_object("clip")) {
+        rs.has_clip = true;
+        rs.clip_point = clip->vector("point", 3);
+        rs.clip_normal = clip->vector("normal", 3);
+        const Vec3d& n = rs.clip_normal;
+        if (n[0] == 0 && n[1] == 0 && n[2] == 0)
+            clip->fail_expected("normal", "a non-zero normal [nx, ny, nz] (the side it points to "
+                                          "is cut away)");
+        clip->finish();
     }
     r.finish();
     return rs;

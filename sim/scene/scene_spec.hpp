@@ -41,7 +41,12 @@ struct WaveSpec {
 
 struct BodySpec {
     std::string name;              // /bodies/N/name (unique)
-    BoxSpec box;                   // /bodies/N/box: the body's box at t = 0 [m]
+    std::string shape = "box";     // "box" | "cylinder"
+    BoxSpec box;                   // /bodies/N/box: the body's box at t = 0 [m]; a cylinder's
+                                   // bounding box
+    Vec3d centre{0, 0, 0};         // cylinder: /bodies/N/cylinder/centre [m]
+    double radius = 0.0;           // cylinder: radius [m]
+    double length = 0.0;           // cylinder, 3D: length along z [m]
     double density_ratio = 1.0;    // body / fluid density [-]
     double friction = 0.5;         // Coulomb coefficient of the contact with walls [-]
     std::string motion = "free";   // "free" | "vertical" | "prescribed"
@@ -130,6 +135,17 @@ struct RenderSpec {
     bool free_surface_line = false;  // draw the free surface as a line
     bool has_view = false;         // "view": {"min","max"}; else fitted to the domain
     BoxSpec view;
+    // 3D only. "camera": {"eye", "target", "up", "fov"}; without it the renderer fits a
+    // default camera to the view box (or the domain), see render/frame_builder.cpp
+    bool has_camera = false;
+    Vec3d camera_eye{0, 0, 0};     // [m]
+    Vec3d camera_target{0, 0, 0};  // [m], != eye
+    Vec3d camera_up{0, 1, 0};      // not parallel to target - eye
+    double camera_fov = 30.0;      // vertical field of view [degrees], in (0, 180)
+    // "clip": {"point", "normal"}: fluid on the +normal side is not drawn, bodies are cut open
+    bool has_clip = false;
+    Vec3d clip_point{0, 0, 0};     // [m]
+    Vec3d clip_normal{0, 0, 1};    // non-zero
 };
 
 /// `figure`: a snapshot sheet (scripts/sheet.py) of the particle outputs at chosen times.

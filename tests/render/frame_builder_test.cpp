@@ -1,10 +1,12 @@
 // Tests of render/frame_builder.cpp without GL: the draw list of a state has one disc per
 // particle (walls grey and first, fluid coloured by pressure over the range), the colour bar,
-// labels and view the scene asks for, and the automatic range is [0, p99 of the fluid].
+// labels and view the scene asks for, and the automatic range is [0, p99 of the fluid]; a 3D state
+// gives spheres for the fluid, tank edges for the walls and a mesh per body.
 #include "render/frame_builder.hpp"
 
 #include <gtest/gtest.h>
 
+#include "render/camera.hpp"
 #include "render/colormap.hpp"
 
 namespace isph::render {
@@ -116,17 +118,149 @@ TEST(BuildFrame, LabelsColourBarAndView) {
     EXPECT_TRUE(f.outlines.empty());
 }
 
-TEST(BuildFrame, ThreeDimensionalStateIsAnXyProjectionBackToFront) {
+SceneSpec scene_3d() {
+    SceneSpec s;
+    s.name = "tank3d";
+    s.dimension = 3;
+    s.d0 = 0.01;
+    s.domain = {{-0.1, -0.1, -0.1}, {1.1, 0.6, 0.5}};
+    s.render.width = 320;
+    s.render.height = 200;
+    s.walls.push_back(WallSpec{"tank", {{0, 0, 0}, {1.0, 0.5, 0.4}}});
+    s.walls.push_back(WallSpec{"box", {{0.8, 0, 0}, {1.0, 0.1, 0.4}}});
+    return s;
+}
+
+SimState<3> state_3d() {
     SimState<3> s;
-    s.particles.add(Vec<3>(0.1, 0.2, 0.9), Vec<3>::Zero(), 1, 1000, Kind::Fluid, -1);
-    s.particles.add(Vec<3>(0.3, 0.4, -0.5), Vec<3>::Zero(), 1, 1000, Kind::Fluid, -1);
-    s.particles.add(Vec<3>(0.5, 0.6, 2.0), Vec<3>::Zero(), 1, 1000, Kind::Wall, 0);
-    const Frame f = build_frame<3>(frame_settings(scene()), s, PressureRange{});
-    ASSERT_EQ(f.discs.size(), 3u);
-    EXPECT_FLOAT_EQ(f.discs[0].x, 0.5f);  // walls first
-    EXPECT_FLOAT_EQ(f.discs[1].x, 0.3f);  // then by z: -0.5 before 0.9
-    EXPECT_FLOAT_EQ(f.discs[1].y, 0.4f);
-    EXPECT_FLOAT_EQ(f.discs[2].x, 0.1f);
+    s.time = 0.5;
+    Particles<3>& pa = s.particles;
+    pa.add(Vec<3>(0.1, 0.2, 0.3), Vec<3>::Zero(), 1, 1000, Kind::Fluid, -1);
+    pa.add(Vec<3>(-0.01, 0.2, 0.3), Vec<3>::Zero(), 1, 1000, Kind::Wall, 0);
+    pa.add(Vec<3>(0.3, 0.4, 0.1), Vec<3>::Zero(), 1, 1000, Kind::Fluid, -1);
+    pa.add(Vec<3>(0.5, 0.3, 0.2), Vec<3>::Zero(), 1, 1000, Kind::Solid, 0);
+    pa.p = {0.0, 5000.0, 1000.0, 300.0};
+    s.bodies.resize(1);
+    s.bodies[0].centre = Vec<3>(0.5, 0.3, 0.2);
+    return s;
+}
+
+std::vector<BodyModel<3>> models_3d() {
+    BodyModel<3> m;
+    m.shape = BodyShape::Box;
+    m.half_extent = Vec<3>(0.05, 0.04, 0.03);
+    m.particles = {3};
+    return {m};
+}
+
+TEST(BuildFrame3d, FluidSpheresTankEdgesAndBodyMeshesNoWallParticles) {
+    const FrameSettings fs = frame_settings(scene_3d());
+    EXPECT_TRUE(fs.is_3d);
+    EXPECT_FLOAT_EQ(fs.sphere_radius, 0.005f);  // 0.5 d0
+    ASSERT_EQ(fs.wall_edges.size(), 24u);       // 12 per tank, 12 per box
+    const std::vector<BodyModel<3>> models = models_3d();
+    const Frame f = build_frame<3>(fs, state_3d(), PressureRange{0.0, 1000.0}, {}, {}, {}, models);
+    EXPECT_TRUE(f.is_3d);
+    EXPECT_TRUE(f.discs.empty());
+    EXPECT_TRUE(f.rects.empty());
+    ASSERT_EQ(f.spheres.size(), 2u) << "fluid only: no wall or body particles";
+    EXPECT_FLOAT_EQ(f.spheres[0].x, 0.1f);  // particle order
+    EXPECT_FLOAT_EQ(f.spheres[0].z, 0.3f);
+    EXPECT_FLOAT_EQ(f.spheres[1].x, 0.3f);
+    EXPECT_FLOAT_EQ(f.spheres[0].radius, 0.005f);
+    EXPECT_EQ(f.spheres[0].color, colormap_rgba("viridis", 0.0));  // p = 0
+    EXPECT_EQ(f.spheres[1].color, colormap_rgba("viridis", 1.0));  // p = 1000
+    EXPECT_EQ(f.segments.size(), 24u);
+    ASSERT_EQ(f.meshes.size(), 1u);
+    EXPECT_EQ(f.meshes[0].triangles.size(), 12u);
+    EXPECT_EQ(f.meshes[0].color, kBodyFill);
+    float x1 = -1e9f;
+    for (const Vec3f& p : f.meshes[0].vertices) x1 = std::max(x1, p[0]);
+    EXPECT_NEAR(x1, 0.55f, 1e-6f);  // at the body's pose
+    EXPECT_FALSE(f.clip.has_value());
+    EXPECT_EQ(f.title, "tank3d");
+    EXPECT_EQ(f.time_label, "t = 0.500 s");
+    EXPECT_DOUBLE_EQ(f.colorbar.vmax, 1000.0);
+    // without the models the body's particles are drawn as spheres
+    EXPECT_EQ(build_frame<3>(fs, state_3d(), PressureRange{}).spheres.size(), 3u);
+}
+
+TEST(BuildFrame3d, TankEdgesAreTheTwelveEdgesOfItsBox) {
+    const std::vector<Segment3> e = box_edges({0, 0, 0}, {1, 2, 3}, kEdgeColor);
+    ASSERT_EQ(e.size(), 12u);
+    float total = 0;
+    for (const Segment3& s : e) {
+        int differ = 0;
+        for (int k = 0; k < 3; ++k) {
+            differ += s.a[k] != s.b[k];
+            for (float c : {s.a[k], s.b[k]}) EXPECT_TRUE(c == 0.0f || c == (k + 1.0f));
+        }
+        EXPECT_EQ(differ, 1) << "an edge runs along one axis";
+        total += norm(s.b - s.a);
+    }
+    EXPECT_FLOAT_EQ(total, 4.0f * (1 + 2 + 3));
+}
+
+TEST(BuildFrame3d, CameraAndClipComeFromTheScene) {
+    SceneSpec sc = scene_3d();
+    sc.render.has_camera = true;
+    sc.render.camera_eye = {2, 1, 3};
+    sc.render.camera_target = {0.5, 0.2, 0.2};
+    sc.render.camera_up = {0, 1, 0};
+    sc.render.camera_fov = 40;
+    sc.render.has_clip = true;
+    sc.render.clip_point = {0.5, 0.25, 0.2};
+    sc.render.clip_normal = {0, 0, 1};
+    const FrameSettings fs = frame_settings(sc);
+    EXPECT_EQ(fs.camera.eye, (Vec3f{2, 1, 3}));
+    EXPECT_EQ(fs.camera.target, (Vec3f{0.5f, 0.2f, 0.2f}));
+    EXPECT_FLOAT_EQ(fs.camera.fov_deg, 40.0f);
+    const Frame f = build_frame<3>(fs, state_3d(), PressureRange{});
+    ASSERT_TRUE(f.clip.has_value());
+    EXPECT_EQ(f.clip->normal, (Vec3f{0, 0, 1}));
+    EXPECT_FLOAT_EQ(f.clip->point[1], 0.25f);
+    EXPECT_FLOAT_EQ(f.camera.fov_deg, 40.0f);
+}
+
+TEST(BuildFrame3d, DefaultCameraLooksAtTheDomainCentreFromAboveFrontRight) {
+    const SceneSpec sc = scene_3d();
+    const Camera c = frame_settings(sc).camera;
+    EXPECT_NEAR(c.target[0], 0.5f, 1e-6f);  // the domain's centre
+    EXPECT_NEAR(c.target[1], 0.25f, 1e-6f);
+    EXPECT_NEAR(c.target[2], 0.2f, 1e-6f);
+    EXPECT_GT(c.eye[0], c.target[0]);
+    EXPECT_GT(c.eye[1], c.target[1]);
+    EXPECT_GT(c.eye[2], c.target[2]);
+    EXPECT_EQ(c.up, (Vec3f{0, 1, 0}));
+    // render.view, when given, is the box it fits instead
+    SceneSpec v = sc;
+    v.render.has_view = true;
+    v.render.view = {{0, 0, 0}, {0.2, 0.2, 0.2}};
+    const Camera cv = frame_settings(v).camera;
+    EXPECT_NEAR(cv.target[0], 0.1f, 1e-6f);
+    EXPECT_LT(norm(cv.eye - cv.target), 0.5f * norm(c.eye - c.target));
+}
+
+TEST(BuildFrame3d, ColourByBodyColoursTheMeshes) {
+    SceneSpec sc = scene_3d();
+    sc.render.color_by = "body";
+    const std::vector<BodyModel<3>> models = models_3d();
+    const Frame f =
+        build_frame<3>(frame_settings(sc), state_3d(), PressureRange{0.0, 1.0}, {}, {}, {}, models);
+    ASSERT_EQ(f.meshes.size(), 1u);
+    EXPECT_EQ(f.meshes[0].color, colormap_rgba("viridis", 0.0));
+    EXPECT_EQ(f.spheres[0].color, kFluidNeutral);
+}
+
+TEST(BuildFrame3d, WallParticlesAreSpheresWhenTheSceneAsksForParticles) {
+    SceneSpec sc = scene_3d();
+    sc.render.walls = "particles";
+    const FrameSettings fs = frame_settings(sc);
+    EXPECT_TRUE(fs.wall_edges.empty());
+    const std::vector<BodyModel<3>> models = models_3d();
+    const Frame f = build_frame<3>(fs, state_3d(), PressureRange{}, {}, {}, {}, models);
+    ASSERT_EQ(f.spheres.size(), 3u);
+    EXPECT_EQ(f.spheres[1].color, kWallColor);
 }
 
 TEST(PressureRange, AutoIsZeroToThe99thPercentileOfTheFluid) {

@@ -525,3 +525,93 @@ TEST(JsonReader, LongValuesAreTruncatedInMessages) {
 
 }  // namespace
 }  // namespace isph
+
+// ---- render.camera and render.clip (the 3D view) ------------------------------------------------
+
+namespace isph {
+namespace {
+
+constexpr const char* kMinimal3d = R"({
+  "dimension": 3,
+  "domain": {"min": [0, 0, 0], "max": [1, 0.6, 0.4]},
+  "d0": 0.02,
+  "fluid": [{"box": {"min": [0, 0, 0], "max": [0.4, 0.3, 0.4]}}],
+  "time": {"end": 1.0, "output_interval": 0.05}
+})";
+
+std::string patched_3d(const std::string& patch) {
+    json doc = json::parse(kMinimal3d);
+    doc.merge_patch(json::parse(patch));
+    return doc.dump(2);
+}
+
+TEST(SceneLoader, CameraAndClipOfA3dScene) {
+    const SceneSpec none = parse_scene_text(kMinimal3d, "a.json");
+    EXPECT_FALSE(none.render.has_camera);
+    EXPECT_FALSE(none.render.has_clip);
+    const SceneSpec s = parse_scene_text(
+        patched_3d(R"({"render": {"camera": {"eye": [2, 1, 3], "target": [0.5, 0.3, 0.2],
+                                             "up": [0, 0, 1], "fov": 45},
+                                  "clip": {"point": [0.5, 0.3, 0.2], "normal": [0, 0, 1]}}})"),
+        "a.json");
+    EXPECT_TRUE(s.render.has_camera);
+    EXPECT_EQ(s.render.camera_eye, (Vec3d{2, 1, 3}));
+    EXPECT_EQ(s.render.camera_target, (Vec3d{0.5, 0.3, 0.2}));
+    EXPECT_EQ(s.render.camera_up, (Vec3d{0, 0, 1}));
+    EXPECT_DOUBLE_EQ(s.render.camera_fov, 45.0);
+    EXPECT_TRUE(s.render.has_clip);
+    EXPECT_EQ(s.render.clip_point, (Vec3d{0.5, 0.3, 0.2}));
+    EXPECT_EQ(s.render.clip_normal, (Vec3d{0, 0, 1}));
+    // up and fov have defaults: +y and 30 degrees
+    const SceneSpec d = parse_scene_text(
+        patched_3d(R"({"render": {"camera": {"eye": [2, 1, 3], "target": [0, 0, 0]}}})"), "a.json");
+    EXPECT_EQ(d.render.camera_up, (Vec3d{0, 1, 0}));
+    EXPECT_DOUBLE_EQ(d.render.camera_fov, 30.0);
+}
+
+std::vector<BadScene> bad_view_scenes() {
+    return {
+        bad("CameraIn2dScene", patched(R"({"render": {"camera": {"eye": [1, 1, 1], "target": [0, 0, 0]}}})"),
+            "/render/camera", {"expected no \"camera\" in a 2D scene", "for 3D scenes"}),
+        bad("ClipIn2dScene", patched(R"({"render": {"clip": {"point": [0, 0, 0], "normal": [0, 0, 1]}}})"),
+            "/render/clip", {"expected no \"clip\" in a 2D scene"}),
+        bad("CameraWithoutEye", patched_3d(R"({"render": {"camera": {"target": [0, 0, 0]}}})"),
+            "/render/camera/eye", {"missing required key 'eye'"}),
+        bad("CameraEyeOfTwoNumbers",
+            patched_3d(R"({"render": {"camera": {"eye": [1, 2], "target": [0, 0, 0]}}})"),
+            "/render/camera/eye", {"expected an array of 3 numbers"}),
+        bad("CameraEyeIsTarget",
+            patched_3d(R"({"render": {"camera": {"eye": [1, 1, 1], "target": [1, 1, 1]}}})"),
+            "/render/camera/target",
+            {"expected a target different from the eye [1, 1, 1], got the same point"}),
+        bad("CameraUpAlongTheView",
+            patched_3d(R"({"render": {"camera": {"eye": [0, 2, 0], "target": [0, 0, 0]}}})"),
+            "/render/camera/up",
+            {"not parallel to the view direction target - eye = [0, -2, 0], got [0, 1, 0]"}),
+        bad("CameraUpZero",
+            patched_3d(R"({"render": {"camera": {"eye": [1, 2, 3], "target": [0, 0, 0], "up": [0, 0, 0]}}})"),
+            "/render/camera/up", {"expected an up direction that is non-zero"}),
+        bad("CameraFovTooWide",
+            patched_3d(R"({"render": {"camera": {"eye": [1, 2, 3], "target": [0, 0, 0], "fov": 180}}})"),
+            "/render/camera/fov", {"expected a number in (0, 180), got 180"}),
+        bad("CameraFovZero",
+            patched_3d(R"({"render": {"camera": {"eye": [1, 2, 3], "target": [0, 0, 0], "fov": 0}}})"),
+            "/render/camera/fov", {"expected a number in (0, 180), got 0"}),
+        bad("CameraUnknownKey",
+            patched_3d(R"({"render": {"camera": {"eye": [1, 2, 3], "target": [0, 0, 0], "fovy": 40}}})"),
+            "/render/camera/fovy", {"unknown key 'fovy'"}),
+        bad("ClipNormalZero",
+            patched_3d(R"({"render": {"clip": {"point": [0, 0, 0], "normal": [0, 0, 0]}}})"),
+            "/render/clip/normal", {"expected a non-zero normal", "got [0,0,0]"}),
+        bad("ClipWithoutPoint", patched_3d(R"({"render": {"clip": {"normal": [0, 0, 1]}}})"),
+            "/render/clip/point", {"missing required key 'point'"}),
+    };
+}
+
+INSTANTIATE_TEST_SUITE_P(SceneLoaderView3d, BadSceneTest, ::testing::ValuesIn(bad_view_scenes()),
+                         [](const ::testing::TestParamInfo<BadScene>& info) {
+                             return info.param.label;
+                         });
+
+}  // namespace
+}  // namespace isph
