@@ -571,6 +571,8 @@ class Driver {
                 render::build_frame<D>(settings_, state_, *range_, body_outlines(), density,
                                        moving_wall_outlines(), prm_.bodies);
             const render::Image image = renderer_->draw(frame);
+            // once the colour range is fixed (its tick labels set the colour bar's width)
+            if (!plot_area_ || !range_->fallback) plot_area_ = renderer_->layout(frame).plot_area;
             final_hash_ = render::image_hash(image);
             frame_hashes_.push_back(final_hash_);
             out_times_.render += seconds_since(t0);
@@ -772,13 +774,23 @@ class Driver {
         if (range_) j["pressure_range"] = {range_->vmin, range_->vmax};
         j["color_range"] = range_ ? json{range_->vmin, range_->vmax} : json(nullptr);
         j["d0"] = spec_.d0;
+        // the frames' world view in pixels (x0, y0, x1, y1; y down): scripts/sheet.py crops 3D
+        // frames to it and draws one shared colour bar
+        if (plot_area_) {
+            j["plot_area_px"] = {plot_area_->x0, plot_area_->y0, plot_area_->x1, plot_area_->y1};
+            j["render_colormap"] = spec_.render.colormap;
+            j["render_color_by"] = spec_.render.color_by;
+        }
         j["view"] = {{"min", {settings_.view_min[0], settings_.view_min[1]}},
                      {"max", {settings_.view_max[0], settings_.view_max[1]}}};
         // what scripts/sheet.py needs besides the particle files: the bodies' boxes (their
         // poses are in bodies.csv) and the resolved figure block
         json bodies = json::array();
         for (const BodyModel<D>& b : prm_.bodies)
-            bodies.push_back({{"name", b.name}, {"half_extent", {b.half_extent[0], b.half_extent[1]}}});
+            bodies.push_back({{"name", b.name},
+                              {"half_extent", {b.half_extent[0], b.half_extent[1]}},
+                              {"shape", b.shape == BodyShape::Cylinder ? "cylinder" : "box"},
+                              {"radius", b.radius}});
         j["bodies"] = bodies;
         if (!prm_.bodies.empty()) j["fluid_pushed_out_of_bodies"] = stats_.pushed_out;
         if (spec_.figure.present) {
@@ -828,6 +840,7 @@ class Driver {
     int frames_ = 0;
     double wall_ = 0;
     std::string final_hash_;
+    std::optional<render::PixelBox> plot_area_;  // where the world view is in a frame [px]
     std::vector<std::string> frame_hashes_;  // image_hash() of every output's frame
     bool checkpointing_ = false;
     double next_checkpoint_ = 0;  // simulated time of the next checkpoint [s]

@@ -119,6 +119,65 @@ def auto_range(values, color_by):
     return 0.0, hi if hi > 0 else 1.0
 
 
+def make_sheet_3d(out_dir, out_png, run, fig_spec, times):
+    """A 3D run's sheet (the paper's Fig. 7): its rendered frames at the figure times, each cropped
+    to the world view (run.json plot_area_px), in a grid with panel labels and times, one shared
+    colour bar (the frames' own range and colour map) and the title."""
+    import matplotlib.image as mpimg
+    run_json = os.path.join(out_dir, "run.json")
+    area = run.get("plot_area_px")
+    if not area or not run.get("color_range"):
+        raise SheetError(f"{run_json}: no 'plot_area_px' or 'color_range' (the run drew no frames: output.frames must be true)")
+    dt = run["output_interval"]
+    x0, y0, x1, y1 = (int(round(v)) for v in area)
+    panels = []
+    for t in times:
+        k = int(round(t / dt))
+        png = os.path.join(out_dir, "frames", f"frame_{k:05d}.png")
+        if not os.path.exists(png):
+            raise SheetError(f"{png}: missing (the frame of t = {t} s; the run ended at {run.get('simulated_time')} s, status {run.get('status')})")
+        panels.append((t, mpimg.imread(png)[y0:y1, x0:x1]))
+    vmin, vmax = run["color_range"]
+    # the frames' own field and colour map (render.*): a 3D sheet cannot redraw them
+    color_by = run.get("render_color_by") or fig_spec["color_by"]
+    if color_by not in LABELS:
+        raise SheetError(f"{run_json}: the frames are coloured by '{color_by}', which has no colour bar (use render.color_by pressure, velocity or density)")
+    if fig_spec["color_by"] != color_by or fig_spec["range"] not in ("auto", list(run["color_range"])):
+        print("sheet.py: a 3D sheet shows the frames as rendered (render.color_by, render.range); figure.color_by and figure.range are not applied", file=sys.stderr)
+    n = len(panels)
+    cols = fig_spec["columns"] or min(n, 3)
+    rows = math.ceil(n / cols)
+    dpi = 200
+    width_in = fig_spec["width_px"] / dpi
+    aspect = (y1 - y0) / (x1 - x0)
+    panel_w = (width_in * 0.86) / cols
+    height_in = rows * (panel_w * aspect + 0.35) + 0.6
+    fig = plt.figure(figsize=(width_in, height_in), dpi=dpi)
+    gs = fig.add_gridspec(rows, cols, left=0.02, right=0.88, top=1 - 0.5 / height_in, bottom=0.1 / height_in,
+                          wspace=0.04, hspace=0.3 / max(1.0, panel_w * aspect))
+    for k, (t, img) in enumerate(panels):
+        ax = fig.add_subplot(gs[k // cols, k % cols])
+        ax.imshow(img, interpolation="lanczos")
+        ax.set_axis_off()
+        ax.set_title(f"({chr(ord('a') + k)})  t = {t:.2f} s", loc="left", fontsize=9)
+    norm = matplotlib.colors.Normalize(vmin=vmin, vmax=vmax)
+    cax = fig.add_axes([0.90, 0.1 / height_in + 0.05, 0.015, 1 - (0.5 + 0.1) / height_in - 0.1])
+    bar = fig.colorbar(matplotlib.cm.ScalarMappable(norm=norm, cmap=plt.get_cmap(run_colormap(run, fig_spec))), cax=cax)
+    bar.set_label(LABELS[color_by], fontsize=9)
+    bar.ax.tick_params(labelsize=7)
+    fig.suptitle(fig_spec["title"], fontsize=12, y=1 - 0.15 / height_in)
+    tmp = out_png + ".tmp.png"
+    fig.savefig(tmp, dpi=dpi)
+    plt.close(fig)
+    os.replace(tmp, out_png)
+    return out_png, n, (vmin, vmax)
+
+
+def run_colormap(run, fig_spec):
+    """The colour map the frames were drawn with (render.colormap, in run.json's scene)."""
+    return run.get("render_colormap") or fig_spec["colormap"]
+
+
 def make_sheet(out_dir, out_png):
     run = read_json(os.path.join(out_dir, "run.json"))
     fig_spec = run.get("figure")
@@ -133,6 +192,8 @@ def make_sheet(out_dir, out_png):
         print(f"sheet.py: the run ended at {end} s; leaving out the panels at {dropped} s", file=sys.stderr)
         if not times:
             raise SheetError(f"{os.path.join(out_dir, 'run.json')}: end_time {end} s is before every figure time")
+    if run.get("dimension") == 3:
+        return make_sheet_3d(out_dir, out_png, run, fig_spec, times)
     files = pvd_files(out_dir)
     by_time = {t: p for t, p in files}
     chosen = []
@@ -171,6 +232,7 @@ def make_sheet(out_dir, out_png):
     norm = matplotlib.colors.Normalize(vmin=vmin, vmax=vmax)
     poses = body_poses(out_dir)
     halves = {b["name"]: b["half_extent"] for b in run.get("bodies", [])}
+    radii = {b["name"]: b["radius"] for b in run.get("bodies", []) if b.get("shape") == "cylinder"}
     axes = []
     for k, (t, a) in enumerate(data):
         ax = fig.add_subplot(gs[k // cols, k % cols])
@@ -193,7 +255,11 @@ def make_sheet(out_dir, out_png):
         for name, bx, by, ang in poses.get(s, []) if s is not None else []:
             hx, hy = halves.get(name, (0, 0))
             c, sn = math.cos(ang), math.sin(ang)
-            corners = [(bx + c * px - sn * py, by + sn * px + c * py) for px, py in ((-hx, -hy), (hx, -hy), (hx, hy), (-hx, hy))]
+            outline = ((-hx, -hy), (hx, -hy), (hx, hy), (-hx, hy))
+            if name in radii:  # a 2D cylinder: its circle
+                r = radii[name]
+                outline = [(r * math.cos(2 * math.pi * k / 96), r * math.sin(2 * math.pi * k / 96)) for k in range(96)]
+            corners = [(bx + c * px - sn * py, by + sn * px + c * py) for px, py in outline]
             patches.append(Polygon(corners, closed=True))
         if patches:
             ax.add_collection(PatchCollection(patches, facecolor=BODY_FILL, edgecolor=BODY_LINE, linewidth=1.0, zorder=3))

@@ -72,7 +72,7 @@ struct PressureSeen {
             const Real floor = std::min<Real>(0.0, p[i] + pa.rho_ref[i] * prm.g.dot(d));
             return std::max(floor, p[i] + mirror_pressure_jump<D>(pa.x[i], pa.x[j], pa.n_wall[j],
                                                                   u_star[i], pa.u[j], grad_p[i],
-                                                                  pa.rho_ref[i], dt));
+                                                                  pa.rho_ref[i], dt, edge_dummy<D>(prm, pa, j)));
         }
         return p[j];
     }

@@ -86,7 +86,8 @@ void assemble_pressure_poisson(const Params<D>& prm, const PpeInputs<D>& in, Ppe
             if (wall_j && mirror) {
                 // mirror value P_w = P_i + dP: the pair is known, it goes to the right-hand side
                 b += K * mirror_pressure_jump<D>(pa.x[i], pa.x[j], pa.n_wall[j], in.u_star[i],
-                                                 pa.u[j], in.grad_p_prev[i], rho_i, dt);
+                                                 pa.u[j], in.grad_p_prev[i], rho_i, dt,
+                                                 edge_dummy<D>(prm, pa, j));
                 continue;
             }
             diag += K;

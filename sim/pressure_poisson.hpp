@@ -34,13 +34,13 @@ struct PpeInputs {
     std::span<const std::uint8_t> surface;
     std::span<const Vec<D>> grad_p_prev;  // lagged gradient (consistency and tangential terms)
     Real dt;
-    // 1: a body particle above its waterline (hydrostatic_bodies), which the fluid does not see
-    // (empty: none)
+    // 1: a body particle above its waterline (hydrostatic_bodies), which the fluid does not see,
+    // or of a passive body with no fluid within reach (body_gravity()); empty: none
     std::span<const std::uint8_t> dry = {};
 };
 
-/// True if i and j do not see each other: a dry body particle (above its waterline, see
-/// body_gravity()) and a wet or fluid one. The dry part of a body is air to the water: it holds
+/// True if i and j do not see each other: a dry body particle (above its waterline, or of a body
+/// in the air, see body_gravity()) and a wet or fluid one. The dry part of a body is air to the water: it holds
 /// P = 0 by itself and only takes part in contact with walls.
 template <int D>
 inline bool hidden_pair(const Particles<D>& pa, std::span<const std::uint8_t> dry, Index i, Index j) {

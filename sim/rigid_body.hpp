@@ -27,7 +27,9 @@ void make_rigid_body(const Particles<D>& pa, BodyModel<D>& model, BodyState<D>& 
 /// move_rigid_bodies() then swaps this gravity for the true one. A body with no fluid next to it
 /// is all dry (free fall is exact).
 /// `dry` is set to 1 for body particles above the waterline under hydrostatic_bodies (the fluid
-/// does not see them: see hidden_pair()), else 0.
+/// does not see them: see hidden_pair()), and, for the paper's passive solid, for every particle
+/// of a body with no fluid within its particles' reach (a body in the air: its PPE rows then
+/// carry no hydrostatic gradient, 2D and 3D alike); else 0.
 template <int D>
 void body_gravity(const Params<D>& prm, const Particles<D>& pa, const NeighbourList<D>& nb,
                   std::span<Vec<D>> g_body, std::span<std::uint8_t> dry);

@@ -198,6 +198,7 @@ BodySpec read_body(JsonReader& r, const SceneSpec& s, const std::vector<BodySpec
             r.fail("cylinder", "expected a cylinder inside " + domain_text(s.domain, dim) +
                                    ", got its bounding box " + box_text(b.box, dim));
     } else {
+        if (!r.has("box")) r.fail("box", "missing required key 'box' (or 'cylinder'): the body's shape");
         b.box = read_sized_box(r, s, 2.0, "a body");
     }
     b.density_ratio = r.number("density_ratio", NumberRange::open(0.0, 1000.0));
@@ -219,7 +220,7 @@ BodySpec read_body(JsonReader& r, const SceneSpec& s, const std::vector<BodySpec
     }
     for (std::size_t o = 0; o < before.size(); ++o) {
         if (boxes_overlap(b.box, before[o].box, dim)) {
-            r.fail("box", "expected a body that does not overlap another, but " +
+            r.fail(b.shape, "expected a body that does not overlap another, but " +
                               box_text(b.box, dim) + " overlaps body \"" + before[o].name +
                               "\" (" + box_text(before[o].box, dim) + ")");
         }
@@ -240,7 +241,7 @@ BodySpec read_body(JsonReader& r, const SceneSpec& s, const std::vector<BodySpec
             }
         }
         if (bad) {
-            r.fail("box", "expected a body clear of the walls, but " + box_text(b.box, dim) +
+            r.fail(b.shape, "expected a body clear of the walls, but " + box_text(b.box, dim) +
                               " crosses /walls/" + std::to_string(w) + " (" + ws.type + " " +
                               box_text(ws.box, dim) + ")");
         }

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # scripts/sheet.py end to end: a tiny dam break with a figure block gives a print-size sheet
 # (>= 2400 px wide) whose four panels differ from each other (the flow moved), and bad input
-# exits 2 with a message naming the file.
+# exits 2 with a message naming the file; a tiny 3D cylinder drop gives its sheet of frames.
 #   sheet_test.sh ISPH_RENDER SOURCE_DIR WORK_DIR
 set -euo pipefail
 render="$1"; src="$2"; work="$3"
@@ -51,4 +51,43 @@ set +e
 code=$?
 set -e
 [ "$code" -eq 2 ] && grep -q "no 'figure' block" "$work/err2.txt" || { echo "FAIL: no-figure run"; cat "$work/err2.txt"; exit 1; }
+# 3D: the sheet is made of the rendered frames at the figure times, cropped to the world view
+# (run.json plot_area_px), with one shared colour bar; a cylinder dropped into a small tank
+cat > "$work/drop3d.json" <<'JSON'
+{"name": "drop3d", "dimension": 3, "d0": 0.02,
+ "domain": {"min": [-0.1, -0.1, -0.1], "max": [0.3, 0.5, 0.3]},
+ "fluid": [{"box": {"min": [0, 0, 0], "max": [0.2, 0.1, 0.2]}}],
+ "walls": [{"type": "tank", "min": [0, 0, 0], "max": [0.2, 0.25, 0.2]}],
+ "bodies": [{"name": "c", "cylinder": {"centre": [0.1, 0.16, 0.1], "radius": 0.04, "length": 0.12},
+             "density_ratio": 0.5, "velocity": [0, -1.5, 0]}],
+ "method": {"hydrostatic_bodies": false},
+ "time": {"end": 0.06, "output_interval": 0.02},
+ "render": {"width": 480, "height": 320, "range": [0, 1500],
+            "clip": {"point": [0.1, 0, 0], "normal": [1, 0, 0]}},
+ "figure": {"times": [0.0, 0.02, 0.04, 0.06], "columns": 2, "title": "3D sheet test"},
+ "output": {"particles": false}}
+JSON
+OMP_WAIT_POLICY=passive "$render" "$work/drop3d.json" --out "$work/run3d" --threads 1 --quiet --no-video
+line=$(/usr/bin/python3 "$src/scripts/sheet.py" "$work/run3d")
+echo "$line"
+[[ "$line" == *"4 panels"* ]] || { echo "FAIL: expected 4 panels in 3D"; exit 1; }
+/usr/bin/python3 - "$work/run3d/sheet.png" <<'PY'
+import sys
+import matplotlib.image as mpimg
+import numpy as np
+a = mpimg.imread(sys.argv[1])
+h, w = a.shape[:2]
+assert w >= 2400, f"sheet is {w} px wide, expected >= 2400"
+rgb = a[..., :3]
+ink = (rgb.sum(axis=2) < 2.9)
+top, bottom = ink[: h // 2], ink[h // 2 :]
+left, right = slice(0, int(0.44 * w)), slice(int(0.44 * w), int(0.88 * w))
+panels = [top[:, left], top[:, right], bottom[:, left], bottom[:, right]]
+counts = [int(p.sum()) for p in panels]
+assert min(counts) > 10000, f"a 3D panel is nearly empty: {counts}"
+assert len({p.tobytes() for p in panels}) == 4, "two 3D panels are identical (the cylinder did not move)"
+bar = rgb[h // 4 : 3 * h // 4, int(0.9 * w) : int(0.92 * w)].reshape(-1, 3)
+assert len({tuple(np.round(c, 2)) for c in bar}) > 50, "no colour bar on the 3D sheet"
+print(f"3D sheet {w}x{h}, panel ink {counts}")
+PY
 echo "sheet test passed"

@@ -338,9 +338,11 @@ TEST(RigidBody, CylinderIsACircleOfParticles) {
     for (Index i : m.particles)
         EXPECT_LT((r.s.particles.x[i] - Vec<2>(0.5, 0.1)).norm(), 0.05);
     // no fluid node inside it or within d0/2 of its surface
-    for (std::size_t i = 0; i < r.s.particles.size(); ++i)
-        if (r.s.particles.kind[i] == Kind::Fluid)
+    for (std::size_t i = 0; i < r.s.particles.size(); ++i) {
+        if (r.s.particles.kind[i] == Kind::Fluid) {
             EXPECT_GE(body_signed_distance<2>(m, r.s.bodies[0], r.s.particles.x[i]), 0.5 * 0.01 * (1 - 1e-9));
+        }
+    }
 }
 
 }  // namespace

@@ -87,18 +87,25 @@ TEST(Solver3D, TorqueFreeBodyKeepsItsAngularMomentum) {
         const BodyState<3>& st = r.s.bodies[0];
         return Vec<3>(Rotation<3>::in_world(m.inertia_body, st.orientation) * st.omega);
     };
+    // rotational energy omega . L / 2: conserved too, but not by construction (the turn of each
+    // step is first order in dt, so it drifts by O(dt) over the run)
+    auto energy = [&] { return 0.5 * r.s.bodies[0].omega.dot(momentum()); };
+    const Real E0 = energy();
+    Real worst_E = 0;
     const Vec<3> L0 = momentum(), w0 = r.s.bodies[0].omega;
     const Index a = m.particles.front(), b = m.particles.back();
     const Real ab0 = (r.s.particles.x[a] - r.s.particles.x[b]).norm();
     Real worst_L = 0, worst_ab = 0;
     r.run_to(0.2, [&](const StepReport&) {
         worst_L = std::max(worst_L, (momentum() - L0).norm() / L0.norm());
+        worst_E = std::max(worst_E, std::abs(energy() - E0) / E0);
         worst_ab = std::max(worst_ab, std::abs((r.s.particles.x[a] - r.s.particles.x[b]).norm() - ab0));
     });
     const Vec<3> w1 = r.s.bodies[0].omega;
-    std::printf("|L - L0| / |L0| <= %.2e; omega turned by %.1f degrees\n", worst_L,
+    std::printf("|L - L0| / |L0| <= %.2e, |E - E0| / E0 <= %.2e; omega turned by %.1f degrees\n", worst_L, worst_E,
                 std::acos(w0.normalized().dot(w1.normalized())) * 180 / std::numbers::pi);
     EXPECT_LT(worst_L, 1e-10);
+    EXPECT_LT(worst_E, 1e-3);  // measured 6.3e-4 at dt = 1 ms
     EXPECT_GT((w1 - w0).norm(), 0.05 * w0.norm());  // it does precess: the test is not vacuous
     EXPECT_LT(worst_ab, 1e-12);
     // free fall of the centre from rest by the integrator (v += g dt, then y += v dt): after n
@@ -132,9 +139,11 @@ TEST(Solver3D, CylinderFallsFreelyThenEntersWaterWithoutLettingItIn) {
     Real y_free = y0, v_free = v0;
     Real worst_fall = 0, fluid_to_body = 1e300, body_to_wall = 1e300, worst_rigid = 0;
     int dry_steps = 0;
+    Index pushed = 0;  // fluid particles the safety net put back on the body (should be none)
     const Index a = m.particles.front(), b = m.particles.back();
     const Real ab0 = (r.s.particles.x[a] - r.s.particles.x[b]).norm();
     r.run_to(0.06, [&](const StepReport& rep) {
+        pushed += rep.pushed_out;
         v_free -= 9.81 * rep.dt;
         y_free += v_free * rep.dt;
         const Particles<3>& pa = r.s.particles;
@@ -162,6 +171,8 @@ TEST(Solver3D, CylinderFallsFreelyThenEntersWaterWithoutLettingItIn) {
                 r.s.bodies[0].centre.y());
     EXPECT_GE(dry_steps, 5);
     EXPECT_LT(worst_fall, 1e-6);
+    // the clearance holds without the safety net of keep_fluid_out_of_bodies()
+    EXPECT_EQ(pushed, 0);
     EXPECT_GE(fluid_to_body, -0.5 * r.prm.d0);
     EXPECT_GE(body_to_wall, 0.5 * r.prm.d0);
     EXPECT_LT(worst_rigid, 1e-12);
