@@ -78,7 +78,15 @@ void settings_3d(const SceneSpec& spec, FrameSettings& f) {
         const BoxSpec& box = rs.has_view ? rs.view : spec.domain;
         f.camera = fit_camera(to_vec3f(box.min), to_vec3f(box.max), {0, 1, 0}, 30.0f, aspect);
     }
-    if (rs.has_clip) f.clip = ClipPlane{to_vec3f(rs.clip_point), to_vec3f(rs.clip_normal)};
+    if (rs.has_clip) {
+        // normalised in double: a tiny normal (any length is allowed) must not underflow in float
+        // (scaled by its largest component first, so that no square underflows either)
+        const Vec3d& n0 = rs.clip_normal;
+        const double big = std::max({std::abs(n0[0]), std::abs(n0[1]), std::abs(n0[2])});
+        const Vec3d n{n0[0] / big, n0[1] / big, n0[2] / big};
+        const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+        f.clip = ClipPlane{to_vec3f(rs.clip_point), to_vec3f(Vec3d{n[0] / len, n[1] / len, n[2] / len})};
+    }
     f.wall_geometry = rs.walls == "geometry" && !spec.walls.empty();
     if (!f.wall_geometry) return;
     for (const WallSpec& w : spec.walls) {

@@ -464,16 +464,20 @@ RenderSpec read_render(JsonReader& r, int dim) {
         const Vec3d& t = rs.camera_target;
         const Vec3d& u = rs.camera_up;
         const Vec3d v = {t[0] - e[0], t[1] - e[1], t[2] - e[2]};
-        if (v[0] == 0 && v[1] == 0 && v[2] == 0)
+        // the renderer works in single precision: the eye and target must differ as floats
+        bool same = true;
+        for (int k = 0; k < 3; ++k) same = same && static_cast<float>(e[k]) == static_cast<float>(t[k]);
+        if (same)
             cam->fail("target", "expected a target different from the eye " +
-                                    format_point(e, 3) + ", got the same point");
-        // |u x v| against |u| |v|: within ~1e-6 rad of the view direction counts as parallel
+                                    format_point(e, 3) + ", got the same point (in single precision, which the renderer uses)");
+        // |u x v| against |u| |v|: within ~1e-5 rad of the view direction counts as parallel
+        // (single precision in the renderer)
         const Vec3d c = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
                          u[0] * v[1] - u[1] * v[0]};
         const double cc = c[0] * c[0] + c[1] * c[1] + c[2] * c[2];
         const double uu = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
         const double vv = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
-        if (!(cc > 1e-12 * uu * vv))
+        if (!(cc > 1e-10 * uu * vv))
             cam->fail("up", "expected an up direction that is non-zero and not parallel to the "
                             "view direction target - eye = " + format_point(v, 3) + ", got " +
                                 format_point(u, 3));

@@ -222,6 +222,17 @@ TEST(BuildFrame3d, CameraAndClipComeFromTheScene) {
     EXPECT_FLOAT_EQ(f.camera.fov_deg, 40.0f);
 }
 
+// a clip normal of any length, however small, becomes a unit normal (no float underflow)
+TEST(BuildFrame3d, TinyClipNormalIsNormalised) {
+    SceneSpec sc = scene_3d();
+    sc.render.has_clip = true;
+    sc.render.clip_normal = {0, 3e-200, -4e-200};
+    const FrameSettings fs = frame_settings(sc);
+    ASSERT_TRUE(fs.clip.has_value());
+    EXPECT_FLOAT_EQ(fs.clip->normal[1], 0.6f);
+    EXPECT_FLOAT_EQ(fs.clip->normal[2], -0.8f);
+}
+
 TEST(BuildFrame3d, DefaultCameraLooksAtTheDomainCentreFromAboveFrontRight) {
     const SceneSpec sc = scene_3d();
     const Camera c = frame_settings(sc).camera;
