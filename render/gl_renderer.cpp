@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "colormap.hpp"
+#include "gl_program.hpp"
 #include "gl_renderer_3d.hpp"
 #include "osmesa_context.hpp"
 #include "text_overlay.hpp"
@@ -111,45 +112,6 @@ struct Batch {
         v.clear();
     }
 };
-
-GLuint compile(GLenum type, const char* source) {
-    const GLuint s = glCreateShader(type);
-    glShaderSource(s, 1, &source, nullptr);
-    glCompileShader(s);
-    GLint ok = 0;
-    glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
-    if (!ok) {
-        char log[1024] = {};
-        glGetShaderInfoLog(s, sizeof log, nullptr, log);
-        glDeleteShader(s);
-        throw std::runtime_error(std::string("GL shader compile failed: ") + log);
-    }
-    return s;
-}
-
-GLuint link_program() {
-    const GLuint vs = compile(GL_VERTEX_SHADER, kVertexShader);
-    const GLuint fs = compile(GL_FRAGMENT_SHADER, kFragmentShader);
-    const GLuint p = glCreateProgram();
-    glAttachShader(p, vs);
-    glAttachShader(p, fs);
-    glBindAttribLocation(p, kPos, "a_pos");
-    glBindAttribLocation(p, kLocal, "a_local");
-    glBindAttribLocation(p, kRadius, "a_radius");
-    glBindAttribLocation(p, kColor, "a_color");
-    glLinkProgram(p);
-    glDeleteShader(vs);
-    glDeleteShader(fs);
-    GLint ok = 0;
-    glGetProgramiv(p, GL_LINK_STATUS, &ok);
-    if (!ok) {
-        char log[1024] = {};
-        glGetProgramInfoLog(p, sizeof log, nullptr, log);
-        glDeleteProgram(p);
-        throw std::runtime_error(std::string("GL program link failed: ") + log);
-    }
-    return p;
-}
 
 // dark text on light backgrounds, light text on dark ones
 Rgba ink_for(Rgba background) {
@@ -262,7 +224,9 @@ GlRenderer::GlRenderer(int width, int height)
     : width_(round_up_even(width)), height_(round_up_even(height)) {
     context_ = std::make_unique<OsmesaContext>(width_, height_);
     text_ = std::make_unique<TextOverlay>();
-    program_ = link_program();
+    program_ = link_program({kVertexShader}, {kFragmentShader},
+                            {{kPos, "a_pos"}, {kLocal, "a_local"}, {kRadius, "a_radius"}, {kColor, "a_color"}},
+                            "2D");
 }
 
 GlRenderer::~GlRenderer() {

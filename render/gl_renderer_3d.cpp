@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "camera.hpp"
+#include "gl_program.hpp"
 
 namespace isph::render {
 namespace {
@@ -171,44 +172,6 @@ void main() {
 }
 )";
 
-// a shader from its parts, in order
-GLuint compile(GLenum type, std::initializer_list<const char*> parts) {
-    const GLuint s = glCreateShader(type);
-    const std::vector<const char*> sources(parts);
-    glShaderSource(s, static_cast<GLsizei>(sources.size()), sources.data(), nullptr);
-    glCompileShader(s);
-    GLint ok = 0;
-    glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
-    if (!ok) {
-        char log[2048] = {};
-        glGetShaderInfoLog(s, sizeof log, nullptr, log);
-        glDeleteShader(s);
-        throw std::runtime_error(std::string("GL 3D shader compile failed: ") + log);
-    }
-    return s;
-}
-
-GLuint link(std::initializer_list<const char*> vs_parts,
-            std::initializer_list<const char*> fs_parts) {
-    const GLuint vs = compile(GL_VERTEX_SHADER, vs_parts);
-    const GLuint fs = compile(GL_FRAGMENT_SHADER, fs_parts);
-    const GLuint p = glCreateProgram();
-    glAttachShader(p, vs);
-    glAttachShader(p, fs);
-    glLinkProgram(p);
-    glDeleteShader(vs);
-    glDeleteShader(fs);
-    GLint ok = 0;
-    glGetProgramiv(p, GL_LINK_STATUS, &ok);
-    if (!ok) {
-        char log[2048] = {};
-        glGetProgramInfoLog(p, sizeof log, nullptr, log);
-        glDeleteProgram(p);
-        throw std::runtime_error(std::string("GL 3D program link failed: ") + log);
-    }
-    return p;
-}
-
 // the cut face of a body is drawn in its colour times this: a darker section
 constexpr float kCapShade = 0.62f;
 
@@ -271,10 +234,10 @@ int supersampling(int width, int height) {
 
 Renderer3d::Renderer3d() {
     constexpr const char* kVersion = "#version 330\n";
-    sphere_program_ = link({kVersion, kSphereVs}, {kVersion, kShade, kSphereFs});
-    mesh_program_ = link({kVersion, kMeshVs}, {kVersion, kShade, kMeshFs});
-    line_program_ = link({kVersion, kLineVs}, {kVersion, kLineFs});
-    resolve_program_ = link({kVersion, kResolveVs}, {kVersion, kResolveFs});
+    sphere_program_ = link_program({kVersion, kSphereVs}, {kVersion, kShade, kSphereFs}, {}, "3D");
+    mesh_program_ = link_program({kVersion, kMeshVs}, {kVersion, kShade, kMeshFs}, {}, "3D");
+    line_program_ = link_program({kVersion, kLineVs}, {kVersion, kLineFs}, {}, "3D");
+    resolve_program_ = link_program({kVersion, kResolveVs}, {kVersion, kResolveFs}, {}, "3D");
 }
 
 Renderer3d::~Renderer3d() {
