@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "app_test_util.hpp"
+#include "render/video_writer.hpp"
 
 extern char** environ;
 
@@ -39,6 +40,38 @@ std::set<std::string> files_under(const fs::path& dir) {
 }
 
 json run_json(const fs::path& out) { return json::parse(read_text(out / "run.json")); }
+
+// where two files' bytes part: their sizes, the first differing byte and, for an MP4, the
+// top-level box it falls in (moov: the index; mdat: the coded frames), and the frames each decodes
+// to; a mismatch is rare and not reproduced here, so its message must say what differed
+std::string describe_difference(const fs::path& a, const fs::path& b) {
+    const std::string x = read_text(a), y = read_text(b);
+    std::size_t at = 0;
+    while (at < x.size() && at < y.size() && x[at] == y[at]) ++at;
+    std::string out = "sizes " + std::to_string(x.size()) + " and " + std::to_string(y.size()) +
+                      " bytes, first difference at byte " + std::to_string(at);
+    if (a.extension() == ".mp4") {
+        for (std::size_t box = 0; box + 8 <= x.size();) {
+            std::uint64_t size = 0;
+            for (int k = 0; k < 4; ++k) size = size << 8 | static_cast<unsigned char>(x[box + k]);
+            if (size < 8) break;
+            if (at < box + size) {
+                out += " (box '" + x.substr(box + 4, 4) + "' at byte " + std::to_string(box) + ")";
+                break;
+            }
+            box += size;
+        }
+        for (const fs::path& f : {a, b}) {
+            try {
+                out += "; " + f.parent_path().filename().string() + " decodes to " +
+                       std::to_string(render::probe_video(f.string()).frames) + " frames";
+            } catch (const std::exception& e) {
+                out += "; " + f.string() + " does not decode: " + e.what();
+            }
+        }
+    }
+    return out;
+}
 
 // The golden dam break at d0 = 0.005 m (about 800 fluid particles, 400 steps to 0.3 s; a few
 // seconds): frames, video, particle files and a pressure probe, outputs every 0.05 s
@@ -90,7 +123,8 @@ TEST(Checkpoint, KilledRunResumesBitIdentical) {
     EXPECT_TRUE(files.count("frames/frame_00006.png"));
     EXPECT_TRUE(files.count("particles/particles_00006.vtp"));
     for (const std::string& f : files)
-        EXPECT_TRUE(read_text(ref / f) == read_text(out / f)) << f << " differs after the resume";
+        EXPECT_TRUE(read_text(ref / f) == read_text(out / f))
+            << f << " differs after the resume: " << describe_difference(ref / f, out / f);
     if (!HasFailure()) fs::remove_all(dir);
 }
 
