@@ -119,6 +119,24 @@ def auto_range(values, color_by):
     return 0.0, hi if hi > 0 else 1.0
 
 
+def panel_grid(fig_spec, n, aspect, label_in, extra_in, left, top_in, bottom_in, wspace, hspace_in):
+    """The figure and grid of n panels of height/width `aspect` in figure.columns columns (at most
+    3 by default), figure.width_px wide at 200 dpi, the panels in the left 86% (the colour bar right
+    of them); label_in [in] above each panel row, extra_in [in] for the title and margins.
+    Returns (fig, gridspec, columns, height [in], dpi)."""
+    cols = fig_spec["columns"] or min(n, 3)
+    rows = math.ceil(n / cols)
+    dpi = 200
+    width_in = fig_spec["width_px"] / dpi
+    panel_w = (width_in * 0.86) / cols
+    height_in = rows * (panel_w * aspect + label_in) + extra_in
+    fig = plt.figure(figsize=(width_in, height_in), dpi=dpi)
+    gs = fig.add_gridspec(rows, cols, left=left, right=0.88, top=1 - top_in / height_in,
+                          bottom=bottom_in / height_in, wspace=wspace,
+                          hspace=hspace_in / max(1.0, panel_w * aspect))
+    return fig, gs, cols, height_in, dpi
+
+
 def make_sheet_3d(out_dir, out_png, run, fig_spec, times):
     """A 3D run's sheet (the paper's Fig. 7): its rendered frames at the figure times, each cropped
     to the world view (run.json plot_area_px), in a grid with panel labels and times, one shared
@@ -145,16 +163,10 @@ def make_sheet_3d(out_dir, out_png, run, fig_spec, times):
     if fig_spec["color_by"] != color_by or fig_spec["range"] not in ("auto", list(run["color_range"])):
         print("sheet.py: a 3D sheet shows the frames as rendered (render.color_by, render.range); figure.color_by and figure.range are not applied", file=sys.stderr)
     n = len(panels)
-    cols = fig_spec["columns"] or min(n, 3)
-    rows = math.ceil(n / cols)
-    dpi = 200
-    width_in = fig_spec["width_px"] / dpi
-    aspect = (y1 - y0) / (x1 - x0)
-    panel_w = (width_in * 0.86) / cols
-    height_in = rows * (panel_w * aspect + 0.35) + 0.6
-    fig = plt.figure(figsize=(width_in, height_in), dpi=dpi)
-    gs = fig.add_gridspec(rows, cols, left=0.02, right=0.88, top=1 - 0.5 / height_in, bottom=0.1 / height_in,
-                          wspace=0.04, hspace=0.3 / max(1.0, panel_w * aspect))
+    # the frames carry no axes: less room between and around the panels than in 2D
+    fig, gs, cols, height_in, dpi = panel_grid(fig_spec, n, (y1 - y0) / (x1 - x0), label_in=0.35,
+                                               extra_in=0.6, left=0.02, top_in=0.5, bottom_in=0.1,
+                                               wspace=0.04, hspace_in=0.3)
     for k, (t, img) in enumerate(panels):
         ax = fig.add_subplot(gs[k // cols, k % cols])
         ax.imshow(img, interpolation="lanczos")
@@ -218,16 +230,9 @@ def make_sheet(out_dir, out_png):
     x0, y0 = view["min"]
     x1, y1 = view["max"]
     n = len(data)
-    cols = fig_spec["columns"] or min(n, 3)
-    rows = math.ceil(n / cols)
-    dpi = 200
-    width_in = fig_spec["width_px"] / dpi
-    aspect = (y1 - y0) / (x1 - x0)
-    panel_w = (width_in * 0.86) / cols
-    height_in = rows * (panel_w * aspect + 0.55) + 0.7
-    fig = plt.figure(figsize=(width_in, height_in), dpi=dpi)
-    gs = fig.add_gridspec(rows, cols, left=0.06, right=0.88, top=1 - 0.55 / height_in, bottom=0.45 / height_in,
-                          wspace=0.12, hspace=0.45 / max(1.0, panel_w * aspect))
+    fig, gs, cols, height_in, dpi = panel_grid(fig_spec, n, (y1 - y0) / (x1 - x0), label_in=0.55,
+                                               extra_in=0.7, left=0.06, top_in=0.55, bottom_in=0.45,
+                                               wspace=0.12, hspace_in=0.45)
     cmap = plt.get_cmap(fig_spec["colormap"])
     norm = matplotlib.colors.Normalize(vmin=vmin, vmax=vmax)
     poses = body_poses(out_dir)
@@ -265,7 +270,7 @@ def make_sheet(out_dir, out_png):
             ax.add_collection(PatchCollection(patches, facecolor=BODY_FILL, edgecolor=BODY_LINE, linewidth=1.0, zorder=3))
         ax.set_title(f"({chr(ord('a') + k)})  t = {t:.2f} s", loc="left", fontsize=9)
         ax.tick_params(labelsize=7)
-        if k // cols == rows - 1:
+        if k // cols == (n - 1) // cols:  # the last row
             ax.set_xlabel("x [m]", fontsize=8)
         if k % cols == 0:
             ax.set_ylabel("y [m]", fontsize=8)

@@ -5,6 +5,32 @@
 #   sheet_test.sh ISPH_RENDER SOURCE_DIR WORK_DIR
 set -euo pipefail
 render="$1"; src="$2"; work="$3"
+# a 2 x 2 sheet: print width, four panels that differ (the flow moved), a colour bar
+#   check_sheet PNG LABEL
+check_sheet() {
+/usr/bin/python3 - "$1" "$2" <<'PY'
+import sys
+import matplotlib.image as mpimg
+import numpy as np
+a = mpimg.imread(sys.argv[1])
+label = sys.argv[2]
+h, w = a.shape[:2]
+assert w >= 2400, f"{label}: sheet is {w} px wide, expected >= 2400"
+# the four panels hold different pictures: compare their non-white pixels
+rgb = a[..., :3]
+ink = (rgb.sum(axis=2) < 2.9)
+top, bottom = ink[: h // 2], ink[h // 2 :]
+left, right = slice(0, int(0.44 * w)), slice(int(0.44 * w), int(0.88 * w))
+panels = [top[:, left], top[:, right], bottom[:, left], bottom[:, right]]
+counts = [int(p.sum()) for p in panels]
+assert min(counts) > 10000, f"{label}: a panel is nearly empty: {counts}"
+assert len({p.tobytes() for p in panels}) == 4, f"{label}: two panels are identical"
+# a colour bar: a column right of the panels with many distinct colours
+bar = rgb[h // 4 : 3 * h // 4, int(0.9 * w) : int(0.92 * w)].reshape(-1, 3)
+assert len({tuple(np.round(c, 2)) for c in bar}) > 50, f"{label}: no colour bar"
+print(f"{label} {w}x{h}, panel ink {counts}")
+PY
+}
 rm -rf "$work"; mkdir -p "$work"
 OMP_WAIT_POLICY=passive "$render" "$src/tests/golden/scenes/dam_break.json" --out "$work/run" \
   --threads 1 --quiet --no-video --set output.particles=false \
@@ -15,27 +41,7 @@ n=$(ls "$work/run/particles" | wc -l)
 line=$(/usr/bin/python3 "$src/scripts/sheet.py" "$work/run")
 echo "$line"
 [[ "$line" == *"4 panels"* ]] || { echo "FAIL: expected 4 panels"; exit 1; }
-/usr/bin/python3 - "$work/run/sheet.png" <<'PY'
-import sys
-import matplotlib.image as mpimg
-import numpy as np
-a = mpimg.imread(sys.argv[1])
-h, w = a.shape[:2]
-assert w >= 2400, f"sheet is {w} px wide, expected >= 2400"
-# the four panels (2 x 2) hold different pictures: compare their non-white pixel counts by row
-rgb = a[..., :3]
-ink = (rgb.sum(axis=2) < 2.9)
-top, bottom = ink[: h // 2], ink[h // 2 :]
-left, right = slice(0, int(0.44 * w)), slice(int(0.44 * w), int(0.88 * w))
-panels = [top[:, left], top[:, right], bottom[:, left], bottom[:, right]]
-counts = [int(p.sum()) for p in panels]
-assert min(counts) > 10000, f"a panel is nearly empty: {counts}"
-assert len({p.tobytes() for p in panels}) == 4, "two panels are identical"
-# a colour bar: a column right of the panels with many distinct colours
-bar = rgb[h // 4 : 3 * h // 4, int(0.9 * w) : int(0.92 * w)].reshape(-1, 3)
-assert len({tuple(np.round(c, 2)) for c in bar}) > 50, "no colour bar"
-print(f"sheet {w}x{h}, panel ink {counts}")
-PY
+check_sheet "$work/run/sheet.png" "sheet"
 # bad input: a folder without run.json
 set +e
 /usr/bin/python3 "$src/scripts/sheet.py" "$work/nothing" 2> "$work/err.txt"
@@ -71,23 +77,5 @@ OMP_WAIT_POLICY=passive "$render" "$work/drop3d.json" --out "$work/run3d" --thre
 line=$(/usr/bin/python3 "$src/scripts/sheet.py" "$work/run3d")
 echo "$line"
 [[ "$line" == *"4 panels"* ]] || { echo "FAIL: expected 4 panels in 3D"; exit 1; }
-/usr/bin/python3 - "$work/run3d/sheet.png" <<'PY'
-import sys
-import matplotlib.image as mpimg
-import numpy as np
-a = mpimg.imread(sys.argv[1])
-h, w = a.shape[:2]
-assert w >= 2400, f"sheet is {w} px wide, expected >= 2400"
-rgb = a[..., :3]
-ink = (rgb.sum(axis=2) < 2.9)
-top, bottom = ink[: h // 2], ink[h // 2 :]
-left, right = slice(0, int(0.44 * w)), slice(int(0.44 * w), int(0.88 * w))
-panels = [top[:, left], top[:, right], bottom[:, left], bottom[:, right]]
-counts = [int(p.sum()) for p in panels]
-assert min(counts) > 10000, f"a 3D panel is nearly empty: {counts}"
-assert len({p.tobytes() for p in panels}) == 4, "two 3D panels are identical (the cylinder did not move)"
-bar = rgb[h // 4 : 3 * h // 4, int(0.9 * w) : int(0.92 * w)].reshape(-1, 3)
-assert len({tuple(np.round(c, 2)) for c in bar}) > 50, "no colour bar on the 3D sheet"
-print(f"3D sheet {w}x{h}, panel ink {counts}")
-PY
+check_sheet "$work/run3d/sheet.png" "3D sheet"
 echo "sheet test passed"
