@@ -30,12 +30,14 @@ constexpr const char* kMinimal2d = R"({
   "time": {"end": 1.0, "output_interval": 0.05}
 })";
 
-// the minimal scene with a JSON merge patch applied (null deletes a key, arrays are replaced)
-std::string patched(const std::string& patch) {
-    json doc = json::parse(kMinimal2d);
+// a scene with a JSON merge patch applied (null deletes a key, arrays are replaced)
+std::string patched_scene(const char* scene, const std::string& patch) {
+    json doc = json::parse(scene);
     doc.merge_patch(json::parse(patch));
     return doc.dump(2);
 }
+
+std::string patched(const std::string& patch) { return patched_scene(kMinimal2d, patch); }
 
 TEST(SceneLoader, MinimalSceneGivesDocumentedDefaults) {
     const SceneSpec s = parse_scene_text(kMinimal2d, "scenes/small/minimal.json");
@@ -539,11 +541,7 @@ constexpr const char* kMinimal3d = R"({
   "time": {"end": 1.0, "output_interval": 0.05}
 })";
 
-std::string patched_3d(const std::string& patch) {
-    json doc = json::parse(kMinimal3d);
-    doc.merge_patch(json::parse(patch));
-    return doc.dump(2);
-}
+std::string patched_3d(const std::string& patch) { return patched_scene(kMinimal3d, patch); }
 
 TEST(SceneLoader, CameraAndClipOfA3dScene) {
     const SceneSpec none = parse_scene_text(kMinimal3d, "a.json");
