@@ -3,6 +3,7 @@
 extern "C" {
 #include <libavcodec/avcodec.h>
 #include <libavformat/avformat.h>
+#include <libavutil/cpu.h>
 #include <libavutil/dict.h>
 #include <libavutil/imgutils.h>
 #include <libavutil/log.h>
@@ -46,6 +47,36 @@ struct VideoWriter::Av {
         av_packet_free(&pkt);
     }
 };
+
+namespace {
+
+// libx264's instruction sets, as this CPU has them, without AVX-512: x264 0.164's AVX-512 code
+// reads memory it never wrote (measured on an AMD EPYC: 11 to 28 in 300 encodes of the same images
+// in one process gave other bytes, as the heap's leftovers differ; none in 300 with glibc's
+// MALLOC_PERTURB_ making the leftovers fixed, none in 300 without AVX-512). The bitstream is the
+// same either way, since x264's assembly is bit-exact to its C.
+std::string x264_instruction_sets() {
+    const int f = av_get_cpu_flags();
+    std::string names;
+    auto add = [&](int flag, const char* name) {
+        if ((f & flag) == 0) return;
+        if (!names.empty()) names += ',';
+        names += name;
+    };
+    add(AV_CPU_FLAG_MMXEXT, "MMX2");
+    add(AV_CPU_FLAG_SSE2, (f & AV_CPU_FLAG_SSE2SLOW) ? "SSE2Slow" : "SSE2Fast");
+    add(AV_CPU_FLAG_SSE3, "SSE3");
+    add(AV_CPU_FLAG_SSSE3, "SSSE3");
+    add(AV_CPU_FLAG_SSE4, "SSE4.1");
+    add(AV_CPU_FLAG_SSE42, "SSE4.2");
+    add(AV_CPU_FLAG_AVX, "AVX");
+    add(AV_CPU_FLAG_FMA3, "FMA3");
+    add(AV_CPU_FLAG_BMI2, "BMI2");
+    add(AV_CPU_FLAG_AVX2, "AVX2");
+    return names.empty() ? "0" : names;  // "0": plain C
+}
+
+}  // namespace
 
 VideoWriter::VideoWriter(const std::string& path, int width, int height, int fps, int crf,
                          const std::string& preset)
@@ -92,6 +123,7 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, int fps
     AVDictionary* opts = nullptr;
     av_dict_set(&opts, "preset", preset.c_str(), 0);
     av_dict_set(&opts, "crf", std::to_string(crf).c_str(), 0);
+    av_dict_set(&opts, "x264-params", ("asm=" + x264_instruction_sets()).c_str(), 0);
     const int open_err = avcodec_open2(enc, codec, &opts);
     av_dict_free(&opts);
     if (open_err < 0)

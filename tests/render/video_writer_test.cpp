@@ -7,6 +7,7 @@
 #include <fstream>
 #include <iterator>
 #include <stdexcept>
+#include <vector>
 
 #include "render/output_error.hpp"
 #include "test_paths.hpp"
@@ -76,6 +77,23 @@ TEST(VideoWriter, SameImagesGiveTheSameFile) {
     const std::string da = slurp(a), db = slurp(b);
     EXPECT_GT(da.size(), 100u);
     EXPECT_TRUE(da == db) << "x264 runs single-threaded, so the bitstream must repeat";
+}
+
+// the same images encoded again and again in one process, the heap holding other leftovers each
+// time (blocks written with another byte and freed before each encode), give the same file: a
+// run's resumed video must equal the uninterrupted one's. x264's AVX-512 code made 5% of such
+// encodes differ before the video writer left AVX-512 out (measured: 11-28 in 300)
+TEST(VideoWriter, SameImagesGiveTheSameFileWhateverTheHeapHolds) {
+    const std::string first = slurp(write_video("video_heap_0.mp4", 8, 10));
+    for (int k = 1; k <= 40; ++k) {
+        {
+            std::vector<std::vector<std::uint8_t>> junk;
+            for (std::size_t size : {96u * 64u, 48u * 32u, 64u * 1024u, 300u * 1024u})
+                junk.emplace_back(size, static_cast<std::uint8_t>(37 * k + 1));
+        }
+        const std::string again = slurp(write_video("video_heap_k.mp4", 8, 10));
+        ASSERT_TRUE(again == first) << "encode " << k << " of the same images gave other bytes";
+    }
 }
 
 TEST(VideoWriter, DestructorFinishesTheFile) {
