@@ -655,14 +655,17 @@ class Driver {
     }
 
     // rho_i = rho_ref_i sum_j V W_ij at the current positions, eq. (2.8) in the solver's
-    // number-density form (the solver's own density is that of the start of its last step)
+    // number-density form (the solver's own density is that of the start of its last step).
+    // The neighbours go into the solver's own list: the next step starts by building that list
+    // at these same positions, so no result changes, and a second pair list (in 3D 15 KB a
+    // particle) is never held
     std::span<const Real> summation_density() {
         const Particles<D>& pa = state_.particles;
-        build_neighbours<D>(pa.x, prm_.kernel, out_grid_, out_nbrs_);
+        build_neighbours<D>(pa.x, prm_.kernel, ws_.grid, ws_.nbrs);
         out_rho_.resize(pa.size());
         const Real W0 = prm_.kernel.W(0);
         for (Index i = 0; i < static_cast<Index>(pa.size()); ++i)
-            out_rho_[i] = pa.rho_ref[i] * sph::number_density<D>(i, out_nbrs_, prm_.volume, W0);
+            out_rho_[i] = pa.rho_ref[i] * sph::number_density<D>(i, ws_.nbrs, prm_.volume, W0);
         return out_rho_;
     }
 
@@ -831,9 +834,7 @@ class Driver {
     WaveGauges gauges_;
     BodyTable bodies_;
     ProgressBar progress_;
-    CellGrid<D> out_grid_;  // output-time neighbour search (summation density)
-    NeighbourList<D> out_nbrs_;
-    std::vector<Real> out_rho_;
+    std::vector<Real> out_rho_;  // output-time summation density
     StepStats stats_;
     StageTimes step_times_;
     OutputTimes out_times_;
