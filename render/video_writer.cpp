@@ -55,7 +55,11 @@ namespace {
 // in one process gave other bytes, as the heap's leftovers differ; none in 300 with glibc's
 // MALLOC_PERTURB_ making the leftovers fixed, none in 300 without AVX-512). The bitstream is the
 // same either way, since x264's assembly is bit-exact to its C.
+// Elsewhere than x86 the flags mean other things, and x264 chooses for itself ("" below).
 std::string x264_instruction_sets() {
+#if !(defined(__x86_64__) || defined(__i386__))
+    return "";
+#else
     const int f = av_get_cpu_flags();
     std::string names;
     auto add = [&](int flag, const char* name) {
@@ -74,6 +78,7 @@ std::string x264_instruction_sets() {
     add(AV_CPU_FLAG_BMI2, "BMI2");
     add(AV_CPU_FLAG_AVX2, "AVX2");
     return names.empty() ? "0" : names;  // "0": plain C
+#endif
 }
 
 }  // namespace
@@ -123,7 +128,8 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, int fps
     AVDictionary* opts = nullptr;
     av_dict_set(&opts, "preset", preset.c_str(), 0);
     av_dict_set(&opts, "crf", std::to_string(crf).c_str(), 0);
-    av_dict_set(&opts, "x264-params", ("asm=" + x264_instruction_sets()).c_str(), 0);
+    if (const std::string sets = x264_instruction_sets(); !sets.empty())
+        av_dict_set(&opts, "x264-params", ("asm=" + sets).c_str(), 0);
     const int open_err = avcodec_open2(enc, codec, &opts);
     av_dict_free(&opts);
     if (open_err < 0)
