@@ -1,6 +1,7 @@
 #include "free_surface.hpp"
 
 #include "parallel.hpp"
+#include "pressure_poisson.hpp"
 
 namespace isph {
 
@@ -25,11 +26,36 @@ void detect_free_surface(const Params<D>& prm, const Particles<D>& pa, const Nei
     });
 }
 
+template <int D>
+void surface_pressure(const Params<D>& prm, const Particles<D>& pa, const NeighbourList<D>& nb,
+                      std::span<const std::uint8_t> surface, std::span<const std::uint8_t> dry,
+                      std::span<const Vec<D>> grad_p, std::span<Real> p_surface) {
+    const Index n = static_cast<Index>(pa.size());
+    const Real half = 0.5 * prm.d0;
+    for_each_index(n, [&](Index i) {
+        p_surface[i] = 0;
+        if (!surface[i] || pa.kind[i] == Kind::Wall || (!dry.empty() && dry[i])) return;
+        Vec<D> inward = Vec<D>::Zero();  // sum_j grad_i W_ij points into the fluid
+        for (Index k = nb.begin(i); k < nb.end(i); ++k)
+            if (!hidden_pair<D>(pa, dry, i, nb.j[k])) inward += nb.pair[k].grad_W();
+        // on P = 0 grad P is normal to the surface, so its length is the normal derivative
+        // (a normal from the kernel sum tilts at a wall, whose dummies stand above the water);
+        // the kernel sum only says which way is in: P grows inwards (no tension)
+        p_surface[i] = grad_p[i].dot(inward) > 0 ? half * grad_p[i].norm() : 0.0;
+    });
+}
+
 template void detect_free_surface<2>(const Params<2>&, const Particles<2>&, const NeighbourList<2>&,
                                      std::span<const Real>, std::span<const Real>,
                                      std::span<std::uint8_t>, std::span<std::uint8_t>);
 template void detect_free_surface<3>(const Params<3>&, const Particles<3>&, const NeighbourList<3>&,
                                      std::span<const Real>, std::span<const Real>,
                                      std::span<std::uint8_t>, std::span<std::uint8_t>);
+template void surface_pressure<2>(const Params<2>&, const Particles<2>&, const NeighbourList<2>&,
+                                  std::span<const std::uint8_t>, std::span<const std::uint8_t>,
+                                  std::span<const Vec<2>>, std::span<Real>);
+template void surface_pressure<3>(const Params<3>&, const Particles<3>&, const NeighbourList<3>&,
+                                  std::span<const std::uint8_t>, std::span<const std::uint8_t>,
+                                  std::span<const Vec<3>>, std::span<Real>);
 
 }  // namespace isph

@@ -20,4 +20,14 @@ void detect_free_surface(const Params<D>& prm, const Particles<D>& pa, const Nei
                          std::span<const Real> rho, std::span<const Real> div_r,
                          std::span<std::uint8_t> surface, std::span<std::uint8_t> near_surface);
 
+/// The pressure each free-surface particle holds under SurfacePressure::HalfSpacing, the value
+/// half a spacing inside the P = 0 surface: (d0/2) |grad P^n| with grad P^n the last step's
+/// gradient, where it points into the fluid (sum_j grad W_ij, pairs a dry body hides from the
+/// fluid left out), else 0; 0 for every other particle, and for a dry body particle (air to the
+/// water).
+template <int D>
+void surface_pressure(const Params<D>& prm, const Particles<D>& pa, const NeighbourList<D>& nb,
+                      std::span<const std::uint8_t> surface, std::span<const std::uint8_t> dry,
+                      std::span<const Vec<D>> grad_p, std::span<Real> p_surface);
+
 }  // namespace isph

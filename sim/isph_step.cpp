@@ -10,6 +10,7 @@
 #include "particle_shifting.hpp"
 #include "rigid_body.hpp"
 #include "sph_operators.hpp"
+#include "sponge_layer.hpp"
 #include "time_step.hpp"
 #include "wall_pressure.hpp"
 
@@ -180,6 +181,8 @@ StepReport advance(const Params<D>& prm, SimState<D>& s, StepWorkspace<D>& ws, R
     detect_free_surface<D>(prm, pa, ws.nbrs, ws.rho, ws.div_r, ws.surface, ws.near_surface);
     rep.surface_particles = static_cast<Index>(
         fixed_order_sum(n, [&](Index i) { return static_cast<Real>(ws.surface[i]); }));
+    const bool offset_surface = prm.surface_pressure == SurfacePressure::HalfSpacing;
+    if (!offset_surface) ws.p_surface.clear();
     rep.times.density = since(t0);
 
     // 3. time step from the CFL, force and viscous limits, landing on the output time
@@ -222,6 +225,13 @@ StepReport advance(const Params<D>& prm, SimState<D>& s, StepWorkspace<D>& ws, R
     // 4. predictor, eq. (2.15): u* = u^n + dt (nu lap u + g); walls keep their velocity; body
     // particles feel the gravity of body_gravity()
     if (!prm.bodies.empty()) body_gravity<D>(prm, pa, ws.nbrs, ws.g_body, ws.dry);
+    const std::span<const std::uint8_t> dry_span =
+        prm.bodies.empty() ? std::span<const std::uint8_t>{} : std::span<const std::uint8_t>(ws.dry);
+    if (offset_surface) {
+        // the surface's Dirichlet values, from the lagged gradient (needs the bodies' dry flags)
+        ws.p_surface.resize(static_cast<std::size_t>(n));
+        surface_pressure<D>(prm, pa, ws.nbrs, ws.surface, dry_span, s.grad_p, ws.p_surface);
+    }
     for_each_index(n, [&](Index i) {
         if (pa.kind[i] == Kind::Wall) { ws.u_star[i] = pa.u[i]; return; }
         if (pa.kind[i] == Kind::Solid) {
@@ -258,8 +268,7 @@ StepReport advance(const Params<D>& prm, SimState<D>& s, StepWorkspace<D>& ws, R
     // 5. pressure Poisson equation, eqs. (2.3) and (2.16)
     assemble_pressure_poisson<D>(
         prm, PpeInputs<D>{pa, ws.nbrs, ws.u_star, ws.div_u, ws.rho, ws.surface, s.grad_p, dt,
-                          prm.bodies.empty() ? std::span<const std::uint8_t>{}
-                                             : std::span<const std::uint8_t>(ws.dry)},
+                          dry_span, ws.p_surface},
         ws.ppe);
     rep.ppe_rows = ws.ppe.A.rows;
     rep.times.ppe_assembly = since(t0);
@@ -286,7 +295,8 @@ StepReport advance(const Params<D>& prm, SimState<D>& s, StepWorkspace<D>& ws, R
                               ws.near_surface[i]
                           ? std::max<Real>(0.0, ws.p_rows[r])
                           : ws.p_rows[r];
-        else if (pa.kind[i] != Kind::Wall || !mirror) pa.p[i] = 0;  // P = 0 rows
+        else if (pa.kind[i] != Kind::Wall || !mirror)  // Dirichlet rows: the surface's value
+            pa.p[i] = ws.p_surface.empty() ? 0.0 : ws.p_surface[i];
     });
     rep.times.ppe_solve = since(t0);
     rep.times.ppe_setup = rep.ppe.setup_seconds;
@@ -358,6 +368,8 @@ StepReport advance(const Params<D>& prm, SimState<D>& s, StepWorkspace<D>& ws, R
         particle_collision<D>(prm, pa, ws.nbrs, ws.collision_du);
         for_each_index(n, [&](Index i) { pa.u[i] += ws.collision_du[i]; });
     }
+    // 7d. sponge layers take out the waves that reach them (open water beyond the tank)
+    if (!prm.sponges.empty()) absorb_waves<D>(prm, pa, dt);
     // 8. particle shifting (Lind et al. 2012) computed on x^n, then positions x^{n+1}
     const Real u_max = max_speed(pa);
     if (prm.shifting.enabled)

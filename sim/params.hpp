@@ -27,6 +27,15 @@ enum class GradientForm {
 };
 
 enum class FreeSurfaceCriterion { DivR, Density };
+// Dirichlet value of a free-surface particle. Zero: P = 0 at the particle (the paper). HalfSpacing:
+// a surface particle's centre lies half a spacing inside the surface it stands for, so it holds
+// the pressure there, (d0/2) max(0, -n . grad P) with n the outward normal and grad P lagged;
+// P = 0 then falls on the fluid's edge. Measured: with P = 0 at the particles every pressure in
+// still water is rho g d0/2 low (L2 1.25% at H/40, 9e-12 with HalfSpacing) and a released float
+// settles 7% too deep (1.8% shallow with HalfSpacing). Zero in both presets for now: made the
+// stabilised default, the coarse solitary wave ran 4.3% slow (bound 3%), the hydrostatic-body
+// drop failed at 0.28 s and the heavy box rested tilted by 1.3e-3 rad (bound 1e-3).
+enum class SurfacePressure { Zero, HalfSpacing };
 
 struct FreeSurfaceParams {
     FreeSurfaceCriterion criterion = FreeSurfaceCriterion::DivR;
@@ -44,6 +53,13 @@ struct CollisionParams {
     bool enabled = true;
     Real distance = 0.7;     // as a multiple of d0
     Real restitution = 0.2;  // e: 0 perfectly inelastic, 1 elastic
+};
+
+// a sponge layer along x (sponge_layer.hpp): damping rate 0 at `start`, `rate` at `end` and beyond
+struct SpongeLayer {
+    Real start = 0;  // [m]
+    Real end = 0;    // [m], != start; end < start: the layer lies towards -x
+    Real rate = 0;   // [1/s]
 };
 
 /// Where a wall is solid (for the leak check fluid_inside_walls()): a tank is solid outside its
@@ -99,6 +115,7 @@ struct Params {
     // (not physical). An experiment, kept with its measurements
     bool clamp_negative_pressure = false;
     FreeSurfaceParams free_surface;
+    SurfacePressure surface_pressure = SurfacePressure::Zero;
     ShiftingParams shifting;
     CollisionParams collision;
     PpeParams ppe;
@@ -115,6 +132,7 @@ struct Params {
     std::vector<BodyModel<D>> bodies;  // rigid bodies (section 2.3); empty: no body stage
     std::vector<MovingWall<D>> moving_walls;  // empty: every wall stands still
     std::vector<WallGeometry<D>> walls;       // every wall of the scene, in its order
+    std::vector<SpongeLayer> sponges;         // empty: no wave is absorbed
 };
 
 }  // namespace isph

@@ -96,6 +96,8 @@ void assemble_pressure_poisson(const Params<D>& prm, const PpeInputs<D>& in, Ppe
                 A.col[slot] = rj;
                 A.val[slot] = -K;
                 ++slot;
+            } else if (!in.p_surface.empty()) {
+                b += K * in.p_surface[j];  // Dirichlet P_j known: to the right-hand side
             }
             // else: Dirichlet P_j = 0 (free surface, or an isolated wall in the paper's rule)
         }

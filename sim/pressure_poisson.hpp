@@ -37,6 +37,8 @@ struct PpeInputs {
     // 1: a body particle above its waterline (hydrostatic_bodies), which the fluid does not see,
     // or of a passive body with no fluid within reach (body_gravity()); empty: none
     std::span<const std::uint8_t> dry = {};
+    // the pressure each free-surface particle holds (SurfacePressure::HalfSpacing); empty: 0
+    std::span<const Real> p_surface = {};
 };
 
 /// True if i and j do not see each other: a dry body particle (above its waterline, or of a body

@@ -18,6 +18,7 @@ struct StepWorkspace {
     std::vector<Real> div_r;              // position divergence [-] (n)
     std::vector<std::uint8_t> surface;    // 1: free-surface particle, P = 0 (n)
     std::vector<std::uint8_t> near_surface;  // 1: a free-surface particle within 2h (n)
+    std::vector<Real> p_surface;          // Dirichlet value of each surface particle [Pa] (n or 0)
     std::vector<Mat<D>> L;                // gradient correction B^-1 (n)
     std::vector<Vec<D>> u_star;           // intermediate velocity, eq. (2.15) [m/s] (n)
     std::vector<Real> div_u;              // div u*, eq. (2.13) [1/s] (n)

@@ -23,6 +23,7 @@ ResolvedMethod resolve_method(const MethodSpec& m, int dimension) {
     r.collision.enabled = !paper;
     r.hydrostatic_bodies = !paper;
     r.clamp_negative_pressure = false;  // a scene's choice (see params.hpp)
+    r.surface_pressure = SurfacePressure::Zero;  // not yet the stabilised default: see params.hpp
     if (m.wall_pressure)
         r.wall_pressure = *m.wall_pressure == "ppe_unknowns" ? WallPressure::PpeUnknowns
                                                              : WallPressure::MirrorNeumann;
@@ -32,6 +33,9 @@ ResolvedMethod resolve_method(const MethodSpec& m, int dimension) {
     if (m.laplacian_correction) r.laplacian_correction = *m.laplacian_correction;
     if (m.hydrostatic_bodies) r.hydrostatic_bodies = *m.hydrostatic_bodies;
     if (m.clamp_negative_pressure) r.clamp_negative_pressure = *m.clamp_negative_pressure;
+    if (m.surface_pressure)
+        r.surface_pressure = *m.surface_pressure == "half_spacing" ? SurfacePressure::HalfSpacing
+                                                                  : SurfacePressure::Zero;
     if (m.free_surface) {
         r.free_surface.criterion = m.free_surface->criterion == "density"
                                        ? FreeSurfaceCriterion::Density
@@ -75,6 +79,8 @@ Params<D> make_params(const SceneSpec& spec) {
     p.collision = m.collision;
     p.hydrostatic_bodies = m.hydrostatic_bodies;
     p.clamp_negative_pressure = m.clamp_negative_pressure;
+    p.surface_pressure = m.surface_pressure;
+    for (const SpongeSpec& sp : spec.sponge_layers) p.sponges.push_back({sp.start, sp.end, sp.rate});
     p.ppe.solver = spec.solver.type;
     p.ppe.tolerance = spec.solver.tolerance;
     p.ppe.max_iterations = spec.solver.max_iterations;

@@ -17,6 +17,7 @@ struct ResolvedMethod {
     CollisionParams collision;
     bool hydrostatic_bodies;
     bool clamp_negative_pressure;
+    SurfacePressure surface_pressure;
 };
 ResolvedMethod resolve_method(const MethodSpec& m, int dimension);
 

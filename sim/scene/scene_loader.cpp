@@ -27,6 +27,7 @@ const std::vector<std::string> kBodyMotions = {"free", "vertical", "prescribed"}
 const std::vector<std::string> kPresets = {"stabilised", "paper"};
 const std::vector<std::string> kWallPressureRules = {"mirror_neumann", "ppe_unknowns"};
 const std::vector<std::string> kPressureGradients = {"corrected_difference", "symmetric"};
+const std::vector<std::string> kSurfacePressures = {"zero", "half_spacing"};
 const std::vector<std::string> kFreeSurfaceCriteria = {"div_r", "density"};
 const std::vector<std::string> kSolverTypes = {"jacobi-pcg", "ic-pcg", "amg-pcg", "cholmod"};
 const std::vector<std::string> kProbeTypes = {"pressure",         "surface_height", "front",
@@ -262,6 +263,19 @@ WaveSpec read_wave(JsonReader& r) {
     return w;
 }
 
+SpongeSpec read_sponge_layer(JsonReader& r, const SceneSpec& s) {
+    SpongeSpec sp;
+    const NumberRange in_x = NumberRange::closed(s.domain.min[0], s.domain.max[0]);
+    sp.start = r.number("start", in_x);
+    sp.end = r.number("end", in_x);
+    if (sp.end == sp.start)
+        r.fail_expected("end", "an x other than start (" + format_number(sp.start) +
+                                   " m): the layer's damping ramps from start to end");
+    sp.rate = r.number("rate", NumberRange::positive());
+    r.finish();
+    return sp;
+}
+
 PhysicsSpec read_physics(JsonReader& r, int dim) {
     PhysicsSpec p;
     p.rho0 = r.number_or("rho0", p.rho0, NumberRange::positive());
@@ -318,6 +332,7 @@ MethodSpec read_method(JsonReader& r, int dim) {
     m.laplacian_correction = r.optional_boolean("laplacian_correction");
     m.hydrostatic_bodies = r.optional_boolean("hydrostatic_bodies");
     m.clamp_negative_pressure = r.optional_boolean("clamp_negative_pressure");
+    m.surface_pressure = r.optional_string("surface_pressure", kSurfacePressures);
     if (std::optional<JsonReader> fs = r.optional_object("free_surface")) {
         m.free_surface = read_free_surface(*fs, m.preset, dim);
     }
@@ -628,6 +643,8 @@ SceneSpec read_scene(const json& doc, const std::string& source) {
         top.fail_expected("wave", "an object {\"H_over_d\", \"depth\"}: /walls has a "
                                   "\"wave_paddle\" wall, which needs the wave it makes");
     for (JsonReader& r : top.objects_or_empty("bodies")) s.bodies.push_back(read_body(r, s, s.bodies));
+    for (JsonReader& r : top.objects_or_empty("sponge_layers"))
+        s.sponge_layers.push_back(read_sponge_layer(r, s));
     if (std::optional<JsonReader> r = top.optional_object("physics")) {
         s.physics = read_physics(*r, dim);
     }

@@ -39,6 +39,13 @@ struct WaveSpec {
     double depth = 0.0;          // still-water depth d [m]
 };
 
+/// `sponge_layers/N`: a layer that absorbs waves along x (sim/sponge_layer.hpp).
+struct SpongeSpec {
+    double start = 0.0;  // x where the damping begins [m]
+    double end = 0.0;    // x where it reaches `rate`, held beyond [m]
+    double rate = 0.0;   // [1/s]
+};
+
 struct BodySpec {
     std::string name;              // /bodies/N/name (unique)
     std::string shape = "box";     // "box" | "cylinder"
@@ -87,6 +94,7 @@ struct MethodSpec {
     std::optional<bool> laplacian_correction;      // consistent Laplacian on truncated support
     std::optional<bool> hydrostatic_bodies;        // bodies hold the fluid's hydrostatic pressure
     std::optional<bool> clamp_negative_pressure;   // fluid pressure below 0 set to 0 after the solve
+    std::optional<std::string> surface_pressure;   // "zero" | "half_spacing"
     std::optional<FreeSurfaceSpec> free_surface;
     std::optional<ShiftingSpec> shifting;
     std::optional<CollisionSpec> collision;
@@ -180,6 +188,7 @@ struct SceneSpec {
     std::vector<WallSpec> walls;
     WaveSpec wave;
     std::vector<BodySpec> bodies;
+    std::vector<SpongeSpec> sponge_layers;
     PhysicsSpec physics;
     MethodSpec method;
     TimeSpec time;

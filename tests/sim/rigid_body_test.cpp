@@ -23,8 +23,9 @@ struct BodyRun {
     SimState<2> s;
     StepWorkspace<2> ws;
     std::vector<Real> dts;
-    explicit BodyRun(const std::string& text)
-        : spec(parse_scene_text(text, "body_test.json", {})),
+    explicit BodyRun(const std::string& text) : BodyRun(parse_scene_text(text, "body_test.json", {})) {}
+    explicit BodyRun(SceneSpec scene)
+        : spec(std::move(scene)),
           prm(make_params<2>(spec)),
           s(make_initial_state<2>(spec, prm)) {
         initialise<2>(prm, s, ws);
@@ -122,6 +123,47 @@ struct Clearances {
         }
     }
 };
+
+// Issue 4's flotation: a box of density ratio 0.5 released with its bottom on the surface of
+// still water (scenes/floating_box.json: a 3 m tank, d0 = 0.01 m) sinks, heaves and settles to
+// its Archimedes draft, half its height, below the level its displaced water raises. The sponge
+// layers take out the waves it radiates; half-spacing surface pressure puts P = 0 on the water's
+// edge. Measured: mean draft over 2-3 s 49.1 mm (-1.8%), spread 1.1 mm (stepping straight to
+// 3 s, without the output landings: 49.95 mm and 2.3 mm). Each part is needed: with P = 0 at
+// the surface particles (surface_pressure "zero") 53.6 mm (+7.3%), spread 4.2 mm; without the
+// sponges the reflected waves keep it bobbing, 36.7-63.6 mm. No fluid crosses the body's
+// outer layer and the body keeps clear of the walls, after every step.
+TEST(RigidBody, ReleasedFloatSettlesToItsArchimedesDraft) {
+    BodyRun r(load_scene(std::string(ISPH_SOURCE_DIR) + "/scenes/floating_box.json"));
+    const Real L = 3.0, depth = 0.2, B = 0.2, H = 0.1, ratio = 0.5;
+    const Real level = (L * depth + ratio * B * H) / L;  // water plus what the box displaces
+    Clearances c;
+    Real sum = 0, lo = 1e9, hi = -1e9, tilt = 0;
+    int samples = 0;
+    // the steps land on the scene's output times, as in `isph-render scenes/floating_box.json`
+    for (int k = 1; k <= 150; ++k) {
+        r.run_to(k * r.prm.output_interval, [&](const StepReport&) {
+            c.sample(r);
+            const BodyState<2>& b = r.s.bodies[0];
+            tilt = std::max(tilt, std::abs(b.orientation));
+            if (r.s.time < 2.0) return;  // about three heave periods to settle
+            const Real draft = level - (b.centre.y() - 0.5 * H);
+            sum += draft;
+            lo = std::min(lo, draft);
+            hi = std::max(hi, draft);
+            ++samples;
+        });
+    }
+    ASSERT_DOUBLE_EQ(r.s.time, 3.0);
+    const Real mean = sum / samples;
+    std::printf("[ measure ] draft over 2-3 s: mean %.2f mm (%+.2f%%), %.2f-%.2f mm; tilt %.4f rad\n",
+                1e3 * mean, 100 * (mean / (0.5 * H) - 1), 1e3 * lo, 1e3 * hi, tilt);
+    EXPECT_NEAR(mean, 0.5 * H, 0.03 * 0.5 * H) << "settled draft within 3% of half the height";
+    EXPECT_LT(hi - lo, 0.05 * 0.5 * H) << "still heaving: not settled";
+    EXPECT_LT(tilt, 0.05) << "upright";
+    EXPECT_GE(c.fluid_to_body, -0.5 * r.prm.d0) << "a fluid particle crossed the body's outer layer";
+    EXPECT_GE(c.body_to_wall, 0.5 * r.prm.d0);
+}
 
 // a box of density ratio 2 released in the water sinks, lands on the bed and rests there: the
 // contact holds its bottom particle row d0 above the floor's top layer (its box on the floor,

@@ -103,7 +103,9 @@ TEST(SceneLoader, FullSceneReadsEverySection) {
                  "pressure_gradient": "symmetric", "laplacian_correction": false,
                  "free_surface": {"criterion": "density", "threshold": 0.9},
                  "shifting": {"enabled": false, "coefficient": 1.5, "max_fraction": 0.1},
-                 "collision": {"enabled": true, "distance": 0.5, "restitution": 0.4}},
+                 "collision": {"enabled": true, "distance": 0.5, "restitution": 0.4},
+                 "surface_pressure": "half_spacing"},
+      "sponge_layers": [{"start": 0.8, "end": 1.0, "rate": 12.5}],
       "time": {"end": 2, "output_interval": 0.1, "cfl": 0.25, "dt_max": 1e-3},
       "solver": {"type": "jacobi-pcg", "tolerance": 1e-8, "max_iterations": 500},
       "probes": [{"type": "pressure", "name": "p_floor", "at": [0.9, 0.01]},
@@ -140,6 +142,11 @@ TEST(SceneLoader, FullSceneReadsEverySection) {
     EXPECT_TRUE(s.method.collision->enabled);
     EXPECT_DOUBLE_EQ(s.method.collision->distance, 0.5);
     EXPECT_DOUBLE_EQ(s.method.collision->restitution, 0.4);
+    EXPECT_EQ(s.method.surface_pressure, "half_spacing");
+    ASSERT_EQ(s.sponge_layers.size(), 1u);
+    EXPECT_DOUBLE_EQ(s.sponge_layers[0].start, 0.8);
+    EXPECT_DOUBLE_EQ(s.sponge_layers[0].end, 1.0);
+    EXPECT_DOUBLE_EQ(s.sponge_layers[0].rate, 12.5);
     EXPECT_DOUBLE_EQ(s.time.cfl, 0.25);
     EXPECT_DOUBLE_EQ(s.time.dt_max, 1e-3);
     EXPECT_DOUBLE_EQ(s.solver.tolerance, 1e-8);
@@ -316,6 +323,19 @@ std::vector<BadScene> bad_scenes() {
         bad("CollisionRestitutionNegative",
             patched(R"({"method": {"collision": {"restitution": -0.1}}})"),
             "/method/collision/restitution", {"expected a number in [0, 1], got -0.1"}),
+        bad("SurfacePressureUnknown", patched(R"({"method": {"surface_pressure": "half"}})"),
+            "/method/surface_pressure", {"\"zero\"", "\"half_spacing\"", "got \"half\""}),
+        bad("SpongeOfZeroLength",
+            patched(R"({"sponge_layers": [{"start": 0.8, "end": 0.8, "rate": 10}]})"),
+            "/sponge_layers/0/end", {"an x other than start (0.8 m)"}),
+        bad("SpongeOutsideTheDomain",
+            patched(R"({"sponge_layers": [{"start": 0.8, "end": 1.5, "rate": 10}]})"),
+            "/sponge_layers/0/end", {"expected a number in [0, 1], got 1.5"}),
+        bad("SpongeRateNotPositive",
+            patched(R"({"sponge_layers": [{"start": 0.8, "end": 1.0, "rate": 0}]})"),
+            "/sponge_layers/0/rate", {"expected a number > 0, got 0"}),
+        bad("SpongeMissingRate", patched(R"({"sponge_layers": [{"start": 0.8, "end": 1.0}]})"),
+            "/sponge_layers/0/rate", {"missing required key 'rate'"}),
         bad("WaveWithoutPaddle", patched(R"({"wave": {"H_over_d": 0.4, "depth": 0.3}})"), "/wave",
             {"a wall of motion \"wave_paddle\"", "found none in /walls"}),
         bad("PaddleWithoutWave",

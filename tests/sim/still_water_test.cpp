@@ -52,6 +52,22 @@ TEST(StillWater, StabilisedStaysHydrostaticForTwoSeconds) {
     EXPECT_EQ(measure(r).fluid, 80u * 40u);
 }
 
+// method.surface_pressure = "half_spacing": each surface particle holds the pressure half a
+// spacing below the P = 0 surface it stands for, so the offset floor above is gone.
+TEST(StillWater, HalfSpacingSurfacePressureRemovesTheOffset) {
+    test::Run2 r("still_water.json", {"method.surface_pressure=\"half_spacing\""});
+    double worst = 0;
+    for (double t = 0.25; t <= 2.0 + 1e-12; t += 0.25) {
+        r.run_to(t);
+        const StillWaterCheck c = measure(r);
+        worst = std::max(worst, c.p_l2);
+        EXPECT_LE(c.u_max, 1e-3 * std::sqrt(9.81 * 1.0)) << "t = " << t;
+    }
+    std::printf("[ measure ] worst L2 %.3e of rho g H, max speed %.3e m/s\n", worst, measure(r).u_max);
+    EXPECT_LE(worst, 0.002);
+    EXPECT_GE(r.closest_pair, 0.5 * r.prm.d0);
+}
+
 // The same tank started out of equilibrium (P = 0 everywhere, no hydrostatic start): the
 // pressure must build up to hydrostatic and the transient must die out.
 TEST(StillWater, SettlesFromZeroPressure) {
