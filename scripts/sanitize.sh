@@ -6,7 +6,8 @@
 # until exit that LeakSanitizer reports from plugins already unloaded, so they cannot be
 # suppressed by library name. LongRun.* (20 s of still water, 10 s of dam break), the a/40 dam
 # break front, the dropped-box energy budget (60 s and 100 s here), the released float's 3 s
-# (its sponge layers and surface pressure run here in the checkpoint tests of the same scene),
+# and the half-spacing still water (the sponge layers and that surface pressure run here in the
+# checkpoint tests of the float's scene),
 # the coarse solitary wave and
 # the paddle's full stroke and the 3D fluid tests (still water, the cylinder entry, threads; 3D
 # bodies and the 3D renderer stay here) run in the release pass only: the same code paths as the shorter
@@ -20,4 +21,4 @@ export ASAN_OPTIONS=detect_leaks=0:strict_string_checks=1:detect_stack_use_after
 export UBSAN_OPTIONS=print_stacktrace=1
 export OMP_WAIT_POLICY=PASSIVE
 ctest --test-dir build-asan --output-on-failure -j2 --timeout 1500 \
-  -E '^(LongRun\.|DamBreak\.SurgeFrontMatchesMartinMoyceAtA40$|RigidBody\.DroppedBox|RigidBody\.ReleasedFloat|WaveGauges\.CoarseSolitaryWave|WavePaddle\.MovingWall|Solver3D\.StillWater|Solver3D\.OneAndTwoThreads|Solver3D\.CylinderFalls)'
+  -E '^(LongRun\.|DamBreak\.SurgeFrontMatchesMartinMoyceAtA40$|RigidBody\.DroppedBox|RigidBody\.ReleasedFloat|StillWater\.HalfSpacing|WaveGauges\.CoarseSolitaryWave|WavePaddle\.MovingWall|Solver3D\.StillWater|Solver3D\.OneAndTwoThreads|Solver3D\.CylinderFalls)'

@@ -33,8 +33,9 @@ enum class FreeSurfaceCriterion { DivR, Density };
 // P = 0 then falls on the fluid's edge. Measured: with P = 0 at the particles every pressure in
 // still water is rho g d0/2 low (L2 1.25% at H/40, 9e-12 with HalfSpacing) and a released float
 // settles 7% too deep (1.8% shallow with HalfSpacing). Zero in both presets for now: made the
-// stabilised default, the coarse solitary wave ran 4.3% slow (bound 3%), the hydrostatic-body
-// drop failed at 0.28 s and the heavy box rested tilted by 1.3e-3 rad (bound 1e-3).
+// stabilised default, the coarse solitary wave ran 4.3% slow (1.7% with Zero; bound 3%), the
+// hydrostatic-body drop failed at 0.28 s and the heavy box rested tilted by 1.3e-3 rad (bound
+// 1e-3).
 enum class SurfacePressure { Zero, HalfSpacing };
 
 struct FreeSurfaceParams {
