@@ -36,17 +36,18 @@ struct Run3 {
 };
 
 // Still water H = 0.1 m in a 0.06 m x 0.06 m tank, d0 = H/20 = 0.005 m (the issue's
-// resolution). Acceptance: L2 error of p against rho g (H - y) <= 3% of rho g H; no particle
-// leaves the tank; the water stays still.
-TEST(Solver3D, StillWaterIsHydrostatic) {
+// resolution), to each of `times`, with the scene's `method`: the L2 error of p against
+// rho g (H - y) at most `l2_bound` of rho g H; no particle leaves the tank; the water stays still.
+void check_still_water_3d(const std::string& method, std::initializer_list<Real> times, double l2_bound) {
     Run3 r(R"({"dimension": 3, "d0": 0.005,
       "domain": {"min": [-0.03, -0.03, -0.03], "max": [0.09, 0.2, 0.09]},
       "fluid": [{"box": {"min": [0, 0, 0], "max": [0.06, 0.1, 0.06]}}],
       "walls": [{"type": "tank", "min": [0, 0, 0], "max": [0.06, 0.15, 0.06]}],
+      "method": )" + method + R"(,
       "time": {"end": 0.3, "output_interval": 0.1}})");
     const Real H = 0.1, rg = 1000.0 * 9.81, W = 0.06;
     const std::size_t n0 = r.s.particles.size();
-    for (const Real t : {0.1, 0.2, 0.3}) {
+    for (const Real t : times) {
         r.run_to(t);
         const Particles<3>& pa = r.s.particles;
         double e2 = 0, u_max = 0;
@@ -60,9 +61,9 @@ TEST(Solver3D, StillWaterIsHydrostatic) {
             outside += x[0] < 0 || x[0] > W || x[2] < 0 || x[2] > W || x[1] < 0;
         }
         const double l2 = std::sqrt(e2 / fluid) / (rg * H);
-        std::printf("t = %.1f s: L2 %.3f%% of rho g H, max speed %.2e sqrt(gH)\n", t, 100 * l2,
+        std::printf("t = %.1f s: L2 %.3g%% of rho g H, max speed %.2e sqrt(gH)\n", t, 100 * l2,
                     u_max / std::sqrt(9.81 * H));
-        EXPECT_LE(l2, 0.03) << "t = " << t;
+        EXPECT_LE(l2, l2_bound) << "t = " << t;
         EXPECT_EQ(fluid, 12u * 12u * 20u);
         EXPECT_EQ(outside, 0u) << "t = " << t;
         // the water stays still: a corner instability of the mirror rule once grew to 1e-4 of
@@ -70,6 +71,15 @@ TEST(Solver3D, StillWaterIsHydrostatic) {
         EXPECT_LE(u_max, 1e-6 * std::sqrt(9.81 * H)) << "t = " << t;
     }
     EXPECT_EQ(r.s.particles.size(), n0);
+}
+
+// with P = 0 at the surface particles the error is the d0/2 offset, 2.5% at H/20 (bound 3%)
+TEST(Solver3D, StillWaterIsHydrostatic) { check_still_water_3d("{}", {0.1, 0.2, 0.3}, 0.03); }
+
+// with the surface particles at the pressure half a spacing below the surface, the offset is
+// gone in 3D too
+TEST(Solver3D, StillWaterWithHalfSpacingSurfacePressureHasNoOffset) {
+    check_still_water_3d(R"({"surface_pressure": "half_spacing"})", {0.1, 0.2, 0.3}, 1e-4);
 }
 
 // A box of three different sides spinning about an axis that is not a principal one, in free
