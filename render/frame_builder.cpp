@@ -160,6 +160,12 @@ FrameSettings frame_settings(const SceneSpec& spec) {
             }
         }
     }
+    if (spec.dimension == 2)
+        for (const SpongeSpec& sp : spec.sponge_layers) {
+            const bool right = sp.end > sp.start;  // the layer runs on to the wall beyond `end`
+            f.sponge_rects.push_back({right ? static_cast<float>(sp.start) : f.view_min[0], f.view_min[1],
+                                      right ? f.view_max[0] : static_cast<float>(sp.start), f.view_max[1]});
+        }
     if (spec.dimension == 3) settings_3d(spec, f);
     return f;
 }
@@ -274,6 +280,7 @@ Frame build_frame_2d(const FrameSettings& settings, const SimState<2>& s,
     f.discs.reserve(pa.size());
     const bool outlines = D == 2 && !bodies.empty();
     const bool wall_geometry = D == 2 && settings.wall_geometry;
+    for (const auto& w : settings.sponge_rects) f.rects.push_back({w[0], w[1], w[2], w[3], kSpongeColor});
     for (const auto& w : settings.wall_rects) f.rects.push_back({w[0], w[1], w[2], w[3], kWallColor});
     for (Index i : order) {
         if (wall_geometry && pa.kind[i] == Kind::Wall) continue;  // drawn as rectangles

@@ -36,6 +36,9 @@ struct FrameSettings {
     // walls that are not rectangles (a slope), as filled grey polygons [m]
     std::vector<std::vector<std::array<float, 2>>> wall_polygons;
     bool surface_line = false;  // the free surface as a line (render.free_surface_line)
+    // the sponge layers' extent (2D), from where their damping begins to the view's edge, as
+    // light bands under everything else: [x0, y0, x1, y1] [m]
+    std::vector<std::array<float, 4>> sponge_rects;
 
     // 3D (a scene of dimension 3): a perspective view, see Frame::is_3d
     bool is_3d = false;
@@ -126,5 +129,6 @@ inline constexpr Rgba kBodyFill{215, 200, 170, 255};
 inline constexpr Rgba kFluidNeutral{120, 170, 220, 255};  // fluid when colouring by body
 inline constexpr Rgba kSurfaceLine{20, 40, 110, 255};     // the free-surface line
 inline constexpr Rgba kEdgeColor{70, 70, 70, 255};        // 3D tank edges
+inline constexpr Rgba kSpongeColor{228, 234, 244, 255};   // a sponge layer's band (2D)
 
 }  // namespace isph::render

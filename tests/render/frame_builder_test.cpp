@@ -80,6 +80,26 @@ TEST(FrameSettings, SlopeIsAPolygonAndAMovingWallIsNotFixed) {
     EXPECT_FLOAT_EQ(fr.outlines[1].points[0][0], 0.1f);
 }
 
+// a sponge layer is a light band from where its damping begins to the view's edge, under the
+// walls and the particles
+TEST(FrameSettings, SpongeLayersAreBandsUnderTheWalls) {
+    SceneSpec s = scene();
+    WallSpec tank;
+    tank.box = {{0, 0, 0}, {1.0, 0.8, 0}};
+    s.walls = {tank};
+    s.sponge_layers = {{0.7, 1.0, 20.0}, {0.2, 0.0, 20.0}};
+    const FrameSettings f = frame_settings(s);
+    ASSERT_EQ(f.sponge_rects.size(), 2u);
+    EXPECT_EQ(f.sponge_rects[0], (std::array<float, 4>{0.7f, -0.5f, 1.5f, 1.0f}));
+    EXPECT_EQ(f.sponge_rects[1], (std::array<float, 4>{-0.5f, -0.5f, 0.2f, 1.0f}));
+    const Frame fr = build_frame<2>(f, state(), PressureRange{0.0, 1000.0});
+    ASSERT_EQ(fr.rects.size(), 2u + 3u);  // the bands, then the tank's bed and sides
+    EXPECT_TRUE(same(fr.rects[0].color, kSpongeColor));
+    EXPECT_TRUE(same(fr.rects[1].color, kSpongeColor));
+    EXPECT_TRUE(same(fr.rects[2].color, kWallColor));
+    EXPECT_TRUE(frame_settings(scene()).sponge_rects.empty());
+}
+
 TEST(BuildFrame, OneDiscPerParticleWallsFirst) {
     const FrameSettings fs = frame_settings(scene());
     const Frame f = build_frame<2>(fs, state(), PressureRange{0.0, 1000.0});
