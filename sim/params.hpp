@@ -29,8 +29,8 @@ enum class GradientForm {
 enum class FreeSurfaceCriterion { DivR, Density };
 // Dirichlet value of a free-surface particle. Zero: P = 0 at the particle (the paper). HalfSpacing:
 // a surface particle's centre lies half a spacing inside the surface it stands for, so it holds
-// the pressure there, (d0/2) max(0, -n . grad P) with n the outward normal and grad P lagged;
-// P = 0 then falls on the fluid's edge. Measured: with P = 0 at the particles every pressure in
+// the pressure there, (d0/2) |grad P| with grad P lagged, where it points into the fluid
+// (free_surface.hpp surface_pressure()); P = 0 then falls on the fluid's edge. Measured: with P = 0 at the particles every pressure in
 // still water is rho g d0/2 low (L2 1.25% at H/40, 9e-12 with HalfSpacing) and a released float
 // settles 7% too deep (1.8% shallow with HalfSpacing). Zero in both presets for now: made the
 // stabilised default, the coarse solitary wave ran 4.3% slow (1.7% with Zero; bound 3%), the
