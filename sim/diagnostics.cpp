@@ -57,10 +57,7 @@ Real closest_pair(const Particles<D>& pa, const NeighbourList<D>& nb) {
     const Index n = static_cast<Index>(pa.size());
     const Real inf = std::numeric_limits<Real>::infinity();
     return -parallel_max(n, -inf, [&](Index i) {
-        if (pa.kind[i] == Kind::Wall) return -inf;
-        Real m = inf;
-        for (Index k = nb.begin(i); k < nb.end(i); ++k) m = std::min(m, nb.pair[k].r);
-        return -m;
+        return pa.kind[i] == Kind::Wall ? -inf : -nb.closest[i];
     });
 }
 

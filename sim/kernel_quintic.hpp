@@ -3,6 +3,7 @@
 // alpha_d = 1/(120 h), 7/(478 pi h^2), 1/(120 pi h^3) in 1D/2D/3D. The paper prints 120/h for 1D
 // and 3/(359 pi h^3) for 3D; the normalisation test shows that 1/(120 h) and 1/(120 pi h^3) are
 // the values that integrate to one (3/359 is 0.28% too large).
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -49,6 +50,28 @@ struct QuinticKernel {
         if (R < 1.0) w -= 75.0 * c * c * c * c;
         return alpha_d() / h * w;
     }
+
+    /// W(r) and dW/dr together, for the neighbour search's once-a-pair evaluation: the
+    /// normalisation is computed once, not per call, and the R < 2, R < 1 branches (taken at
+    /// random from pair to pair, so mispredicted) become brackets clamped at zero. A clamped
+    /// term adds exactly 0, so the bits are those of W(r) and dW(r) for every r < 3h.
+    struct Pairwise {
+        Real h, alpha, alpha_h;
+        explicit Pairwise(const QuinticKernel& k) : h(k.h), alpha(k.alpha_d()), alpha_h(k.alpha_d() / k.h) {}
+        void operator()(Real r, Real& W, Real& dW) const {
+            const Real R = r / h;
+            const Real a = std::max(3.0 - R, 0.0), b = std::max(2.0 - R, 0.0),
+                       c = std::max(1.0 - R, 0.0);
+            Real w = a * a * a * a * a;
+            w -= 6.0 * b * b * b * b * b;
+            w += 15.0 * c * c * c * c * c;
+            W = alpha * w;
+            Real g = -5.0 * a * a * a * a;
+            g += 30.0 * b * b * b * b;
+            g -= 75.0 * c * c * c * c;
+            dW = alpha_h * g;
+        }
+    };
 };
 
 }  // namespace isph

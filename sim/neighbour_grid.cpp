@@ -2,11 +2,37 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "parallel.hpp"
 
 namespace isph {
+
+namespace {
+
+/// The values of v (distinct) in ascending order. Up to 128 of them (a 2D row) by rank: each
+/// value's place is the count of smaller ones, a branch-free vectorised loop, where std::sort's
+/// comparisons, taken at random, mispredict (the sort was a third of the search). Larger rows
+/// (3D) by std::sort in place. Either way the same order.
+std::span<const Index> ascending(std::span<Index> v) {
+    const Index m = static_cast<Index>(v.size());
+    if (m > 128) {
+        std::sort(v.begin(), v.end());
+        return v;
+    }
+    thread_local std::vector<Index> out(128);
+    for (Index q = 0; q < m; ++q) {
+        const Index x = v[q];
+        Index rank = 0;
+#pragma omp simd reduction(+ : rank)
+        for (Index p = 0; p < m; ++p) rank += v[p] < x;
+        out[rank] = x;
+    }
+    return {out.data(), v.size()};
+}
+
+}  // namespace
 
 template <int D>
 void build_neighbours(std::span<const Vec<D>> x, const QuinticKernel<D>& kernel, CellGrid<D>& grid,
@@ -14,7 +40,7 @@ void build_neighbours(std::span<const Vec<D>> x, const QuinticKernel<D>& kernel,
     const Index n = static_cast<Index>(x.size());
     const Real rc = kernel.support();
     nbrs.offset.assign(static_cast<std::size_t>(n) + 1, 0);
-    if (n == 0) { nbrs.j.clear(); nbrs.pair.clear(); return; }
+    if (n == 0) { nbrs.j.clear(); nbrs.pair.clear(); nbrs.closest.clear(); return; }
 
     // grid over the particles' bounding box, cells of half the support radius: the 5^D cells
     // around a particle hold (2.5 rc)^D of candidates instead of the (3 rc)^D of support-sized
@@ -58,61 +84,84 @@ void build_neighbours(std::span<const Vec<D>> x, const QuinticKernel<D>& kernel,
         for (Index i = 0; i < n; ++i) grid.sorted[fill[grid.cell_of[i]]++] = i;
     }
 
-    // f(j) for every j within rc of particle i (in cell order)
-    auto scan = [&](Index i, auto&& f) {
+    grid.x_sorted.resize(static_cast<std::size_t>(n));
+    for_each_index(n, [&](Index k) { grid.x_sorted[k] = x[grid.sorted[k]]; });
+
+    // row(k_begin, k_end) for each run of grid.sorted that covers the cells within kReach of
+    // particle i (cells along x are contiguous in the linear numbering, so a run a cell row)
+    auto cell_rows = [&](Index i, auto&& row) {
         const Eigen::Matrix<Index, D, 1> ci = cell_coord(x[i]);
         Eigen::Matrix<Index, D, 1> lo_c, hi_c;
         for (int d = 0; d < D; ++d) {
             lo_c[d] = std::max<Index>(0, ci[d] - kReach);
             hi_c[d] = std::min<Index>(grid.dims[d] - 1, ci[d] + kReach);
         }
-        const Real rc2 = rc * rc;
-        auto scan_row = [&](Eigen::Matrix<Index, D, 1> c) {
-            // cells lo_c[0]..hi_c[0] along x are contiguous in the linear numbering
+        auto one = [&](Eigen::Matrix<Index, D, 1> c) {
             c[0] = lo_c[0];
             const Index l0 = linear(c);
-            const Index k_end = grid.cell_start[l0 + (hi_c[0] - lo_c[0]) + 1];
-            for (Index k = grid.cell_start[l0]; k < k_end; ++k) {
-                const Index j = grid.sorted[k];
-                if (j != i && (x[i] - x[j]).squaredNorm() < rc2) f(j);
-            }
+            row(grid.cell_start[l0], grid.cell_start[l0 + (hi_c[0] - lo_c[0]) + 1]);
         };
         Eigen::Matrix<Index, D, 1> c = lo_c;
         if constexpr (D == 2) {
-            for (c[1] = lo_c[1]; c[1] <= hi_c[1]; ++c[1]) scan_row(c);
+            for (c[1] = lo_c[1]; c[1] <= hi_c[1]; ++c[1]) one(c);
         } else {
             for (c[2] = lo_c[2]; c[2] <= hi_c[2]; ++c[2])
-                for (c[1] = lo_c[1]; c[1] <= hi_c[1]; ++c[1]) scan_row(c);
+                for (c[1] = lo_c[1]; c[1] <= hi_c[1]; ++c[1]) one(c);
         }
+    };
+    // whether candidate k (of grid.sorted) is a neighbour of i. Used as a 0/1 count, never as a
+    // branch: about half the candidates pass, at random, and the mispredicted branch was most
+    // of the scans' time
+    const Real rc2 = rc * rc;
+    auto is_neighbour = [&](Index i, const Vec<D>& xi, Index k) -> Index {
+        return static_cast<Index>(((xi - grid.x_sorted[k]).squaredNorm() < rc2) &
+                                  (grid.sorted[k] != i));
     };
 
     // pass 1 counts, pass 2 fills each row in place (no per-thread copy of the list: the pair
     // list is the largest array of a run, so it exists once)
     std::vector<Index> count(static_cast<std::size_t>(n));
     for_each_index(n, [&](Index i) {
+        const Vec<D> xi = x[i];
         Index c = 0;
-        scan(i, [&](Index) { ++c; });
+        cell_rows(i, [&](Index kb, Index ke) {
+            for (Index k = kb; k < ke; ++k) c += is_neighbour(i, xi, k);
+        });
         count[i] = c;
     });
     for (Index i = 0; i < n; ++i) nbrs.offset[i + 1] = nbrs.offset[i] + count[i];
     const std::size_t nnz = static_cast<std::size_t>(nbrs.offset[n]);
     nbrs.j.resize(nnz);
     nbrs.pair.resize(nnz);
+    nbrs.closest.resize(static_cast<std::size_t>(n));
+    const typename QuinticKernel<D>::Pairwise kernel_pair(kernel);
     for_each_index(n, [&](Index i) {
-        // the row's j ascending (a small int sort), then the pair geometry in that order
+        // the row's j ascending (a small int sort), then the pair geometry in that order; every
+        // candidate is written and the end advanced by is_neighbour (no branch)
         thread_local std::vector<Index> js;
-        js.clear();
-        scan(i, [&](Index j) { js.push_back(j); });
-        std::sort(js.begin(), js.end());
+        const Vec<D> xi = x[i];
+        Index m = 0;
+        cell_rows(i, [&](Index kb, Index ke) {
+            if (js.size() < static_cast<std::size_t>(m + ke - kb)) js.resize(2 * (m + ke - kb));
+            for (Index k = kb; k < ke; ++k) {
+                js[m] = grid.sorted[k];
+                m += is_neighbour(i, xi, k);
+            }
+        });
+        const std::span<const Index> row = ascending(std::span<Index>(js.data(), m));
         Index k = nbrs.offset[i];
-        for (const Index j : js) {
-            const Vec<D> rij = x[i] - x[j];
+        Real closest = std::numeric_limits<Real>::infinity();
+        for (const Index j : row) {
+            const Vec<D> rij = xi - x[j];
             const Real r = std::sqrt(rij.squaredNorm());
-            const Real dW = kernel.dW(r);
+            Real W, dW;
+            kernel_pair(r, W, dW);
             nbrs.j[k] = j;
-            nbrs.pair[k] = Pair<D>{rij, r, kernel.W(r), dW, r > 0 ? dW / r : 0.0};
+            nbrs.pair[k] = Pair<D>{rij, r, W, dW, r > 0 ? dW / r : 0.0};
+            closest = std::min(closest, r);
             ++k;
         }
+        nbrs.closest[i] = closest;
     });
 }
 

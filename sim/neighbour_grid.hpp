@@ -26,13 +26,14 @@ struct NeighbourList {
     std::vector<Index> offset;   // row start per particle (n+1)
     std::vector<Index> j;        // neighbour index, ascending within a row, self excluded (nnz)
     std::vector<Pair<D>> pair;   // pair geometry (nnz)
+    std::vector<Real> closest;   // min |r_ij| of each row [m], inf for an empty row (n)
 
     Index rows() const { return static_cast<Index>(offset.size()) - 1; }
     Index begin(Index i) const { return offset[i]; }
     Index end(Index i) const { return offset[i + 1]; }
     std::size_t bytes() const {
         return offset.capacity() * sizeof(Index) + j.capacity() * sizeof(Index) +
-               pair.capacity() * sizeof(Pair<D>);
+               pair.capacity() * sizeof(Pair<D>) + closest.capacity() * sizeof(Real);
     }
 };
 
@@ -44,6 +45,7 @@ struct CellGrid {
     Real cell = 0;
     std::vector<Index> cell_start;  // (ncells+1)
     std::vector<Index> sorted;      // particle indices grouped by cell, ascending within a cell
+    std::vector<Vec<D>> x_sorted;   // x[sorted[k]]: the scans read candidates contiguously
     std::vector<Index> cell_of;     // (n)
 };
 

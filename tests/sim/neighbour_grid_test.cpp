@@ -1,0 +1,91 @@
+// The cell-list neighbour search against a brute-force all-pairs search: the same neighbours,
+// rows ascending, pair geometry equal to the kernel's own W(r) and dW(r) to the bit, and each
+// row's closest distance. Random clouds in 2D (rows of ~50, sorted by rank) and 3D (rows of
+// ~250, sorted by std::sort), with shuffled indices and coincident particles.
+#include "neighbour_grid.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <limits>
+#include <random>
+#include <vector>
+
+namespace isph {
+namespace {
+
+template <int D>
+void expect_matches_brute_force(const std::vector<Vec<D>>& x, const QuinticKernel<D>& k) {
+    CellGrid<D> grid;
+    NeighbourList<D> nb;
+    build_neighbours<D>(x, k, grid, nb);
+    const Index n = static_cast<Index>(x.size());
+    ASSERT_EQ(nb.rows(), n);
+    ASSERT_EQ(nb.closest.size(), x.size());
+    const Real rc2 = k.support() * k.support();
+    std::size_t longest = 0;
+    for (Index i = 0; i < n; ++i) {
+        std::vector<Index> want;
+        for (Index j = 0; j < n; ++j)
+            if (j != i && (x[i] - x[j]).squaredNorm() < rc2) want.push_back(j);
+        const std::vector<Index> got(nb.j.begin() + nb.begin(i), nb.j.begin() + nb.end(i));
+        ASSERT_EQ(got, want) << "row " << i;
+        longest = std::max(longest, got.size());
+        Real closest = std::numeric_limits<Real>::infinity();
+        for (Index q = nb.begin(i); q < nb.end(i); ++q) {
+            const Pair<D>& p = nb.pair[q];
+            const Real r = std::sqrt((x[i] - x[nb.j[q]]).squaredNorm());
+            ASSERT_EQ(p.r, r);
+            ASSERT_EQ(p.W, k.W(r)) << "r/h = " << r / k.h;
+            ASSERT_EQ(p.dW, k.dW(r)) << "r/h = " << r / k.h;
+            ASSERT_EQ(p.dW_r, r > 0 ? k.dW(r) / r : 0.0);
+            closest = std::min(closest, r);
+        }
+        ASSERT_EQ(nb.closest[i], closest) << "row " << i;
+    }
+    // both sorting paths ran: rank (<= 128) in 2D, std::sort in 3D
+    if constexpr (D == 2) EXPECT_LE(longest, 128u);
+    else EXPECT_GT(longest, 128u);
+}
+
+template <int D>
+std::vector<Vec<D>> jittered_cloud(int per_side, Real d0, std::uint32_t seed) {
+    std::mt19937 g(seed);
+    std::uniform_real_distribution<Real> u(-0.45, 0.45);
+    std::vector<Vec<D>> x;
+    Eigen::Matrix<int, D, 1> c = Eigen::Matrix<int, D, 1>::Zero();
+    const int total = D == 2 ? per_side * per_side : per_side * per_side * per_side;
+    for (int l = 0; l < total; ++l) {
+        int r = l;
+        for (int d = 0; d < D; ++d) { c[d] = r % per_side; r /= per_side; }
+        Vec<D> p;
+        for (int d = 0; d < D; ++d) p[d] = (c[d] + 0.5 + u(g)) * d0;
+        x.push_back(p);
+    }
+    x.push_back(x[7]);  // a coincident pair: r = 0, dW/r must be 0, not NaN
+    std::shuffle(x.begin(), x.end(), g);
+    return x;
+}
+
+TEST(NeighbourGrid, TwoDimensionalRowsMatchBruteForce) {
+    const Real d0 = 0.01;
+    expect_matches_brute_force<2>(jittered_cloud<2>(40, d0, 3), QuinticKernel<2>{1.3 * d0});
+}
+
+TEST(NeighbourGrid, ThreeDimensionalRowsMatchBruteForce) {
+    const Real d0 = 0.01;
+    expect_matches_brute_force<3>(jittered_cloud<3>(14, d0, 5), QuinticKernel<3>{1.3 * d0});
+}
+
+TEST(NeighbourGrid, IsolatedParticlesHaveEmptyRows) {
+    const std::vector<Vec<2>> x{Vec<2>(0, 0), Vec<2>(1, 0)};
+    CellGrid<2> grid;
+    NeighbourList<2> nb;
+    build_neighbours<2>(x, QuinticKernel<2>{0.01}, grid, nb);
+    EXPECT_EQ(nb.end(0) - nb.begin(0), 0);
+    EXPECT_EQ(nb.end(1) - nb.begin(1), 0);
+    EXPECT_EQ(nb.closest[0], std::numeric_limits<Real>::infinity());
+}
+
+}  // namespace
+}  // namespace isph
