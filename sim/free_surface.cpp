@@ -21,7 +21,7 @@ void detect_free_surface(const Params<D>& prm, const Particles<D>& pa, const Nei
     for_each_index(n, [&](Index i) {
         std::uint8_t near = surface[i];
         for (Index k = nb.begin(i); k < nb.end(i) && !near; ++k)
-            near = surface[nb.j[k]] && nb.pair[k].r < band;
+            near = surface[nb.j[k]] && nb.pair[k].r() < band;
         near_surface[i] = near;
     });
 }

@@ -157,7 +157,7 @@ void build_neighbours(std::span<const Vec<D>> x, const QuinticKernel<D>& kernel,
             Real W, dW;
             kernel_pair(r, W, dW);
             nbrs.j[k] = j;
-            nbrs.pair[k] = Pair<D>{rij, r, W, dW, r > 0 ? dW / r : 0.0};
+            nbrs.pair[k] = Pair<D>{rij, W, r > 0 ? dW / r : 0.0};
             closest = std::min(closest, r);
             ++k;
         }

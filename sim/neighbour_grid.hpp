@@ -1,7 +1,8 @@
 #pragma once
 // Cell-linked-list neighbour search (cells of the kernel support), rebuilt every step.
 // The result is a CSR list with each row's j sorted ascending, so every SPH sum has a fixed
-// order, and the pair geometry (r_ij = x_i - x_j, |r_ij|, W, dW/dr) precomputed once.
+// order, and the pair geometry (r_ij = x_i - x_j, W, dW/dr / r) precomputed once.
+#include <cmath>
 #include <span>
 #include <vector>
 
@@ -10,13 +11,15 @@
 
 namespace isph {
 
+// Only what cannot be had cheaply from the rest is stored (32 bytes a pair in 2D): the SPH loops
+// stream this list at the memory's bandwidth, so every byte of it is time in each of them.
 template <int D>
 struct Pair {
     Vec<D> r_ij;  // x_i - x_j [m]
-    Real r;       // |r_ij| [m]
     Real W;       // W(r) [1/m^D]
-    Real dW;      // dW/dr [1/m^(D+1)], <= 0
-    Real dW_r;    // dW/dr / r [1/m^(D+2)]; 0 for coincident particles (r = 0), never NaN
+    Real dW_r;    // dW/dr / r [1/m^(D+2)], <= 0; 0 for coincident particles (r = 0), never NaN
+    /// |r_ij| [m]: the bits the search computed it with
+    Real r() const { return std::sqrt(r_ij.squaredNorm()); }
     /// grad_i W_ij = dW/dr r_ij / r
     Vec<D> grad_W() const { return r_ij * dW_r; }
 };

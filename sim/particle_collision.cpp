@@ -1,5 +1,7 @@
 #include "particle_collision.hpp"
 
+#include <cmath>
+
 #include "parallel.hpp"
 
 namespace isph {
@@ -8,16 +10,19 @@ template <int D>
 void particle_collision(const Params<D>& prm, const Particles<D>& pa, const NeighbourList<D>& nb,
                         std::span<Vec<D>> du) {
     const Index n = static_cast<Index>(pa.size());
-    const Real rc = prm.collision.distance * prm.d0;
+    const Real rc = prm.collision.distance * prm.d0, rc2 = rc * rc;
     const Real e = prm.collision.restitution;
     for_each_index(n, [&](Index i) {
         Vec<D> sum = Vec<D>::Zero();
         if (pa.kind[i] == Kind::Fluid) {
             for (Index k = nb.begin(i); k < nb.end(i); ++k) {
                 const Pair<D>& q = nb.pair[k];
-                if (q.r >= rc || !(q.r > 0)) continue;  // coincident pairs have no normal
+                // by r^2 first: only the few pairs closer than rc need their square root
+                const Real r2 = q.r_ij.squaredNorm();
+                if (r2 >= rc2 || !(r2 > 0)) continue;  // coincident pairs have no normal
+                const Real r = std::sqrt(r2);
                 const Index j = nb.j[k];
-                const Vec<D> n_ij = q.r_ij / q.r;
+                const Vec<D> n_ij = q.r_ij / r;
                 const Real approach = (pa.u[i] - pa.u[j]).dot(n_ij);
                 if (approach >= 0) continue;  // separating already
                 const Real share =

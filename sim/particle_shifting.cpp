@@ -23,14 +23,17 @@ void particle_shifting(const Params<D>& prm, const Particles<D>& pa, const Neigh
         Vec<D> gradC = Vec<D>::Zero();
         Vec<D> normal = Vec<D>::Zero();  // sum_j grad W_ij: points into the fluid at the surface
         Index wall = -1;                 // nearest wall particle
-        Real wall_r = 2.0 * prm.d0;
+        Real wall_r2 = 4.0 * prm.d0 * prm.d0;  // (2 d0)^2
         for (Index k = nb.begin(i); k < nb.end(i); ++k) {
             const Pair<D>& q = nb.pair[k];
             const Real w = q.W / W_d0;
             const Vec<D> gW = q.r_ij * (q.dW_r);
             gradC += (1.0 + kR * w * w * w * w) * gW;
             normal += gW;
-            if (pa.kind[nb.j[k]] == Kind::Wall && q.r < wall_r) { wall = nb.j[k]; wall_r = q.r; }
+            if (pa.kind[nb.j[k]] == Kind::Wall) {
+                const Real r2 = q.r_ij.squaredNorm();  // the nearest by r^2: no square root
+                if (r2 < wall_r2) { wall = nb.j[k]; wall_r2 = r2; }
+            }
         }
         Vec<D> dr = (-Dcoef * V) * gradC;
         if (near_surface[i]) {

@@ -79,9 +79,10 @@ void assemble_pressure_poisson(const Params<D>& prm, const PpeInputs<D>& in, Ppe
             const Pair<D>& q = nb.pair[k];
             const bool wall_j = pa.kind[j] == Kind::Wall;
             const Real rho_j = wall_j ? rho_i : pa.rho_ref[j];
+            const Real r2 = q.r_ij.squaredNorm();
             const Real K = harmonic && rho_j != rho_i
-                               ? sph::laplacian_weight_harmonic(V, rho_i, rho_j, q.r, q.dW, eta2)
-                               : sph::laplacian_weight(V, rho_i, rho_j, q.r, q.dW, eta2);  // (2.16)
+                               ? sph::laplacian_weight_harmonic(V, rho_i, rho_j, r2, q.dW_r, eta2)
+                               : sph::laplacian_weight(V, rho_i, rho_j, r2, q.dW_r, eta2);  // (2.16)
             c -= K * q.r_ij;
             if (wall_j && mirror) {
                 // mirror value P_w = P_i + dP: the pair is known, it goes to the right-hand side

@@ -34,7 +34,8 @@ Real number_density(Index i, const NeighbourList<D>& nb, Real V, Real W0) {
 template <int D>
 Real position_divergence(Index i, const NeighbourList<D>& nb, Real V) {
     Real s = 0;
-    for (Index k = nb.begin(i); k < nb.end(i); ++k) s -= nb.pair[k].r * nb.pair[k].dW;
+    // r dW/dr = r^2 (dW/dr / r)
+    for (Index k = nb.begin(i); k < nb.end(i); ++k) s -= nb.pair[k].r_ij.squaredNorm() * nb.pair[k].dW_r;
     return V * s;
 }
 
@@ -79,7 +80,8 @@ Vec<D> viscous_laplacian(Index i, const NeighbourList<D>& nb, Real V, Real nu, R
     Vec<D> s = Vec<D>::Zero();
     for (Index k = nb.begin(i); k < nb.end(i); ++k) {
         const Pair<D>& q = nb.pair[k];
-        s += (q.r * q.dW / (q.r * q.r + eta2)) * (u[i] - u[nb.j[k]]);
+        const Real r2 = q.r_ij.squaredNorm();
+        s += (r2 * q.dW_r / (r2 + eta2)) * (u[i] - u[nb.j[k]]);
     }
     return (2.0 * nu * V) * s;
 }
@@ -96,22 +98,24 @@ Vec<D> viscous_laplacian_body(Index i, const NeighbourList<D>& nb, Real V, Real 
         const Index j = nb.j[k];
         if (kind[j] == Kind::Solid && body[j] == body[i]) continue;
         const Pair<D>& q = nb.pair[k];
-        s += (q.r * q.dW / (q.r * q.r + eta2)) * (u[i] - u[j]);
+        const Real r2 = q.r_ij.squaredNorm();
+        s += (r2 * q.dW_r / (r2 + eta2)) * (u[i] - u[j]);
     }
     return (2.0 * nu * V) * s;
 }
 
 /// Laplacian weight of eq. (2.16) for div(1/rho grad P): lap_i = sum_j K_ij (P_j - P_i), with
-/// K_ij = 2 V_j (2 / (rho_i + rho_j)) |dW/dr| r / (r^2 + eta^2) > 0, symmetric in i, j.
-inline Real laplacian_weight(Real V, Real rho_i, Real rho_j, Real r, Real dW, Real eta2) {
-    return 2.0 * V * (2.0 / (rho_i + rho_j)) * (-dW) * r / (r * r + eta2);
+/// K_ij = 2 V_j (2 / (rho_i + rho_j)) |dW/dr| r / (r^2 + eta^2) > 0, symmetric in i, j; taken
+/// as |dW/dr / r| r^2 / (r^2 + eta^2), from the pair's r^2 and dW_r (no square root).
+inline Real laplacian_weight(Real V, Real rho_i, Real rho_j, Real r2, Real dW_r, Real eta2) {
+    return 2.0 * V * (2.0 / (rho_i + rho_j)) * (-dW_r) * r2 / (r2 + eta2);
 }
 
 /// The same with the pair's 1/rho the mean of 1/rho_i and 1/rho_j: consistent where grad P is
 /// continuous and 1/rho jumps (a body holding the fluid's hydrostatic pressure, see
 /// Params::hydrostatic_bodies). For one density both weights are equal.
-inline Real laplacian_weight_harmonic(Real V, Real rho_i, Real rho_j, Real r, Real dW, Real eta2) {
-    return 2.0 * V * (0.5 / rho_i + 0.5 / rho_j) * (-dW) * r / (r * r + eta2);
+inline Real laplacian_weight_harmonic(Real V, Real rho_i, Real rho_j, Real r2, Real dW_r, Real eta2) {
+    return 2.0 * V * (0.5 / rho_i + 0.5 / rho_j) * (-dW_r) * r2 / (r2 + eta2);
 }
 
 /// Pressure gradient, eq. (2.12) as written: rho_i sum_j m_j (P_j/rho_j^2 + P_i/rho_i^2) grad W.
