@@ -82,7 +82,7 @@ Params<D> make_params(const SceneSpec& spec) {
     p.surface_pressure = m.surface_pressure;
     for (const SpongeSpec& sp : spec.sponge_layers) p.sponges.push_back({sp.start, sp.end, sp.rate});
     p.ppe.solver = spec.solver.type;
-    p.ppe.tolerance = spec.solver.tolerance;
+    p.ppe.tolerance = spec.solver.tolerance.value_or(default_tolerance(spec.method.preset, D));
     p.ppe.max_iterations = spec.solver.max_iterations;
     p.ppe.amg_reuse = spec.solver.amg_reuse;
     p.ppe.amg.strong_threshold = D == 2 ? 0.25 : 0.5;  // hypre's advice for 2D / 3D Laplacians

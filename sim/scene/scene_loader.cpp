@@ -364,7 +364,7 @@ TimeSpec read_time(JsonReader& r) {
 SolverSpec read_solver(JsonReader& r) {
     SolverSpec sv;
     sv.type = r.string_or("type", sv.type, kSolverTypes);
-    sv.tolerance = r.number_or("tolerance", sv.tolerance, NumberRange::open_closed(0, 1e-2));
+    sv.tolerance = r.optional_number("tolerance", NumberRange::open_closed(0, 1e-2));
     sv.max_iterations = r.integer_or("max_iterations", sv.max_iterations, NumberRange::at_least(1));
     sv.amg_reuse = r.integer_or("amg_reuse", sv.amg_reuse, NumberRange::at_least(1));
     r.finish();

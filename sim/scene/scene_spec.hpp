@@ -112,7 +112,8 @@ struct TimeSpec {
 
 struct SolverSpec {
     std::string type = "amg-pcg";
-    double tolerance = 1.0e-9;     // relative residual |Ax-b|/|b|
+    // relative residual |Ax-b|/|b|; unset: kDefaultTolerance of the preset
+    std::optional<double> tolerance;
     int max_iterations = 10000;
     int amg_reuse = 10;            // amg-pcg: solves one AMG hierarchy serves (1: every step)
 };

@@ -74,12 +74,13 @@ namespace {
 // The PPE solvers are interchangeable: each solves the same system to the same tolerance, so the
 // dam break run with the paper's Jacobi-PCG, the default amg-pcg (hierarchy kept for 10 solves)
 // and the direct cholmod ends with the same pressure field and positions. Each step's solutions
-// differ by ~1e-9 relative (the tolerance); measured at t = 0.1 s: 1e-10 rho g H and 5e-10 d0.
+// differ by ~1e-9 relative (the tolerance, set to the paper's 1e-9 here: at the 2D default 1e-6
+// the solutions are 8e-4 rho g H apart); measured at t = 0.1 s: 1e-10 rho g H and 5e-10 d0.
 // The bound, 1e-7 rho g H and 1e-7 d0, leaves room for growth over the 140 steps and is still far
 // below the discretisation error (2.5% of rho g H in still water at a/20), so it fails on a solver
 // that stops early or solves another system. Before the impact, so no splash amplifies round-off.
 TEST(DamBreak, SolversGiveTheSameFlow) {
-    const std::vector<std::string> base = {"d0=0.01", "time.end=0.1"};
+    const std::vector<std::string> base = {"d0=0.01", "time.end=0.1", "solver.tolerance=1e-9"};
     auto run = [&](const std::string& solver) {
         std::vector<std::string> o = base;
         o.push_back("solver.type=" + solver);

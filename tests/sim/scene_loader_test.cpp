@@ -74,7 +74,7 @@ TEST(SceneLoader, MinimalSceneGivesDocumentedDefaults) {
 
     EXPECT_EQ(s.solver.type, "amg-pcg");
     EXPECT_EQ(s.solver.amg_reuse, 10);
-    EXPECT_DOUBLE_EQ(s.solver.tolerance, 1e-9);
+    EXPECT_FALSE(s.solver.tolerance.has_value());
     EXPECT_EQ(s.solver.max_iterations, 10000);
 
     EXPECT_TRUE(s.probes.empty());
@@ -149,7 +149,7 @@ TEST(SceneLoader, FullSceneReadsEverySection) {
     EXPECT_DOUBLE_EQ(s.sponge_layers[0].rate, 12.5);
     EXPECT_DOUBLE_EQ(s.time.cfl, 0.25);
     EXPECT_DOUBLE_EQ(s.time.dt_max, 1e-3);
-    EXPECT_DOUBLE_EQ(s.solver.tolerance, 1e-8);
+    EXPECT_DOUBLE_EQ(s.solver.tolerance.value_or(0), 1e-8);
     EXPECT_EQ(s.solver.max_iterations, 500);
     ASSERT_EQ(s.probes.size(), 3u);
     EXPECT_EQ(s.probes[0].type, "pressure");
