@@ -23,8 +23,8 @@ ResolvedMethod resolve_method(const MethodSpec& m, int dimension);
 
 /// The PPE tolerance of a scene that gives none: the paper's 1e-9 for "paper" and in 3D; 1e-6
 /// for "stabilised" in 2D, where the results stop changing (bench/README.md, issue 6: on the dam
-/// break the pressures at the snapshot times differ from the 1e-9 run's by as much as two solvers
-/// at 1e-9 differ from each other, the front and still-water errors are unchanged, and the run
+/// break the pressures at the snapshot times differ from the 1e-9 run's by at most 1.6x what two
+/// solvers at 1e-9 differ by at a/80, the front and still-water errors are unchanged, and the run
 /// takes 29% less time at a/80). 3D keeps 1e-9: 3D still water has a slow mode at the tank's
 /// vertical edges that grows from the solver's residual, and at 1e-6 it reaches 1.6e-5 sqrt(gH)
 /// by 0.3 s against 1.4e-9 at 1e-9 (Solver3D.StillWaterIsHydrostatic). The body scenes set 1e-9
