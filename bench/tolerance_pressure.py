@@ -107,7 +107,6 @@ def main():
             if r is ref:
                 continue
             d = differences(r, ref, times)
-            st = r["run"].get("stages_s", r["run"].get("profile", {}))
             table.append({"resolution": res, "solver": solver, "tolerance": tol, "wall_s": round(r["wall"], 2),
                           **{f"rms_t{t:g}": f"{d[t][0]:.2e}" for t in times},
                           **{f"max_t{t:g}": f"{d[t][1]:.2e}" for t in times},

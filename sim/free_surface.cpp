@@ -17,11 +17,11 @@ void detect_free_surface(const Params<D>& prm, const Particles<D>& pa, const Nei
                          ? div_r[i] < fs.threshold
                          : rho[i] < fs.threshold * pa.rho_ref[i];
     });
-    const Real band = 2.0 * prm.kernel.h;
+    const Real band2 = 4.0 * prm.kernel.h * prm.kernel.h;  // within 2h, compared as r^2
     for_each_index(n, [&](Index i) {
         std::uint8_t near = surface[i];
         for (Index k = nb.begin(i); k < nb.end(i) && !near; ++k)
-            near = surface[nb.j[k]] && nb.pair[k].r() < band;
+            near = surface[nb.j[k]] && nb.pair[k].r_ij.squaredNorm() < band2;
         near_surface[i] = near;
     });
 }

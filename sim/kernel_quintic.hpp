@@ -31,30 +31,23 @@ struct QuinticKernel {
 
     /// W(r), eq. (2.11).
     Real W(Real r) const {
-        const Real R = r / h;
-        if (R >= 3.0) return 0.0;
-        const Real a = 3.0 - R, b = 2.0 - R, c = 1.0 - R;
-        Real w = a * a * a * a * a;
-        if (R < 2.0) w -= 6.0 * b * b * b * b * b;
-        if (R < 1.0) w += 15.0 * c * c * c * c * c;
-        return alpha_d() * w;
+        Real w, g;
+        Pairwise(*this)(r, w, g);
+        return w;
     }
 
     /// dW/dr (<= 0); the gradient is dW/dr * r_ij / r.
     Real dW(Real r) const {
-        const Real R = r / h;
-        if (R >= 3.0) return 0.0;
-        const Real a = 3.0 - R, b = 2.0 - R, c = 1.0 - R;
-        Real w = -5.0 * a * a * a * a;
-        if (R < 2.0) w += 30.0 * b * b * b * b;
-        if (R < 1.0) w -= 75.0 * c * c * c * c;
-        return alpha_d() / h * w;
+        Real w, g;
+        Pairwise(*this)(r, w, g);
+        return g;
     }
 
-    /// W(r) and dW/dr together, for the neighbour search's once-a-pair evaluation: the
-    /// normalisation is computed once, not per call, and the R < 2, R < 1 branches (taken at
-    /// random from pair to pair, so mispredicted) become brackets clamped at zero. A clamped
-    /// term adds exactly 0, so the bits are those of W(r) and dW(r) for every r < 3h.
+    /// W(r) and dW/dr together, the one place eq. (2.11) is written. The neighbour search keeps
+    /// one for its once-a-pair evaluation, so the normalisation is computed once, not per pair.
+    /// The pieces of the spline are brackets clamped at zero, not R < 2, R < 1 branches (taken
+    /// at random from pair to pair, so mispredicted); a clamped bracket adds exactly 0, and
+    /// beyond the support (R >= 3) all three are 0.
     struct Pairwise {
         Real h, alpha, alpha_h;
         explicit Pairwise(const QuinticKernel& k) : h(k.h), alpha(k.alpha_d()), alpha_h(k.alpha_d() / k.h) {}

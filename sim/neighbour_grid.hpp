@@ -2,7 +2,6 @@
 // Cell-linked-list neighbour search (cells of the kernel support), rebuilt every step.
 // The result is a CSR list with each row's j sorted ascending, so every SPH sum has a fixed
 // order, and the pair geometry (r_ij = x_i - x_j, W, dW/dr / r) precomputed once.
-#include <cmath>
 #include <span>
 #include <vector>
 
@@ -18,8 +17,6 @@ struct Pair {
     Vec<D> r_ij;  // x_i - x_j [m]
     Real W;       // W(r) [1/m^D]
     Real dW_r;    // dW/dr / r [1/m^(D+2)], <= 0; 0 for coincident particles (r = 0), never NaN
-    /// |r_ij| [m]: the bits the search computed it with
-    Real r() const { return std::sqrt(r_ij.squaredNorm()); }
     /// grad_i W_ij = dW/dr r_ij / r
     Vec<D> grad_W() const { return r_ij * dW_r; }
 };

@@ -35,7 +35,8 @@ template <int D>
 Real position_divergence(Index i, const NeighbourList<D>& nb, Real V) {
     Real s = 0;
     // r dW/dr = r^2 (dW/dr / r)
-    for (Index k = nb.begin(i); k < nb.end(i); ++k) s -= nb.pair[k].r_ij.squaredNorm() * nb.pair[k].dW_r;
+    for (Index k = nb.begin(i); k < nb.end(i); ++k)
+        s -= nb.pair[k].r_ij.squaredNorm() * nb.pair[k].dW_r;
     return V * s;
 }
 

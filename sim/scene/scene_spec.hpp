@@ -112,7 +112,7 @@ struct TimeSpec {
 
 struct SolverSpec {
     std::string type = "amg-pcg";
-    // relative residual |Ax-b|/|b|; unset: kDefaultTolerance of the preset
+    // relative residual |Ax-b|/|b|; unset: default_tolerance() (scene_builder.hpp)
     std::optional<double> tolerance;
     int max_iterations = 10000;
     int amg_reuse = 10;            // amg-pcg: solves one AMG hierarchy serves (1: every step)

@@ -36,7 +36,6 @@ void expect_matches_brute_force(const std::vector<Vec<D>>& x, const QuinticKerne
             const Pair<D>& p = nb.pair[q];
             const Real r = std::sqrt((x[i] - x[nb.j[q]]).squaredNorm());
             ASSERT_EQ(p.r_ij, x[i] - x[nb.j[q]]);
-            ASSERT_EQ(p.r(), r);
             ASSERT_EQ(p.W, k.W(r)) << "r/h = " << r / k.h;
             ASSERT_EQ(p.dW_r, r > 0 ? k.dW(r) / r : 0.0) << "r/h = " << r / k.h;
             closest = std::min(closest, r);
