@@ -111,6 +111,15 @@ int main(int argc, char** argv) {
         std::vector<Case> cases;
         for (double tol : {1e-9, 1e-6}) {
             cases.push_back({"jacobi-pcg", "jacobi-pcg", {}, tol});
+            {
+                // the default (drop 0.3, one aggressive level), with hypre's one-core V-cycle and
+                // with ours on two threads
+                AmgOptions d;
+                d.threaded_cycle = false;
+                cases.push_back({"amg default, hypre cycle", "amg-pcg", d, tol});
+                d.threaded_cycle = true;
+                cases.push_back({"amg default, threaded cycle", "amg-pcg", d, tol});
+            }
             cases.push_back({"ic-pcg", "ic-pcg", {}, tol});
             AmgOptions base;
             base.drop = 0;

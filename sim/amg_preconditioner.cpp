@@ -1,10 +1,13 @@
 #include "amg_preconditioner.hpp"
 
+#include "multigrid_cycle.hpp"
+
 #include <mpi.h>
 
 #include <HYPRE.h>
 #include <HYPRE_parcsr_ls.h>
 #include <HYPRE_utilities.h>
+#include <_hypre_parcsr_ls.h>
 #include <_hypre_parcsr_mv.h>
 
 #include <algorithm>
@@ -82,6 +85,45 @@ CsrMatrix sparsify_lumped(const CsrMatrix& A, double drop) {
     return S;
 }
 
+// One rank's part of a ParCSR matrix, as a CsrMatrix with each row's columns ascending (hypre
+// keeps a square block's diagonal first).
+CsrMatrix local_rows(hypre_ParCSRMatrix* M) {
+    hypre_CSRMatrix* offd = hypre_ParCSRMatrixOffd(M);
+    if (offd && hypre_CSRMatrixNumCols(offd) > 0)
+        throw std::logic_error("amg-pcg: a one-rank hierarchy has off-rank columns");
+    hypre_CSRMatrix* d = hypre_ParCSRMatrixDiag(M);
+    const HYPRE_Int* I = hypre_CSRMatrixI(d);
+    const HYPRE_Int* J = hypre_CSRMatrixJ(d);
+    const HYPRE_Real* V = hypre_CSRMatrixData(d);
+    CsrMatrix C;
+    C.rows = hypre_CSRMatrixNumRows(d);
+    C.row_ptr.assign(I, I + C.rows + 1);
+    C.col.resize(static_cast<std::size_t>(I[C.rows]));
+    C.val.resize(static_cast<std::size_t>(I[C.rows]));
+    std::vector<std::pair<Index, Real>> row;
+    for (Index i = 0; i < C.rows; ++i) {
+        row.clear();
+        for (HYPRE_Int k = I[i]; k < I[i + 1]; ++k) row.emplace_back(J[k], V[k]);
+        std::sort(row.begin(), row.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+        for (std::size_t q = 0; q < row.size(); ++q) {
+            C.col[I[i] + q] = row[q].first;
+            C.val[I[i] + q] = row[q].second;
+        }
+    }
+    return C;
+}
+
+MultigridHierarchy hierarchy_of(HYPRE_Solver amg) {
+    auto* data = reinterpret_cast<hypre_ParAMGData*>(amg);
+    const int levels = hypre_ParAMGDataNumLevels(data);
+    MultigridHierarchy h;
+    for (int l = 0; l < levels; ++l) {
+        h.A.push_back(local_rows(hypre_ParAMGDataAArray(data)[l]));
+        if (l + 1 < levels) h.P.push_back(local_rows(hypre_ParAMGDataPArray(data)[l]));
+    }
+    return h;
+}
+
 struct AmgPreconditioner::Impl {
     AmgOptions opt;
     Index n = 0;
@@ -90,6 +132,7 @@ struct AmgPreconditioner::Impl {
     HYPRE_ParCSRMatrix A = nullptr;
     HYPRE_ParVector r = nullptr, z = nullptr;
     HYPRE_Solver amg = nullptr;
+    MultigridCycle cycle;  // threaded_cycle: the hierarchy, copied out of hypre
 
     void release() {
         if (amg) HYPRE_BoomerAMGDestroy(amg);
@@ -165,10 +208,20 @@ void AmgPreconditioner::setup(const CsrMatrix& A_full) {
     std::memset(Impl::data_of(m.r), 0, sizeof(double) * static_cast<std::size_t>(m.n));
     std::memset(Impl::data_of(m.z), 0, sizeof(double) * static_cast<std::size_t>(m.n));
     check(HYPRE_BoomerAMGSetup(m.amg, m.A, m.r, m.z), "BoomerAMG setup");
+    if (m.opt.threaded_cycle) {
+        const Index n = m.n;
+        m.cycle.setup(hierarchy_of(m.amg));
+        m.release();  // hypre's copies are no longer needed
+        m.n = n;
+    }
 }
 
 void AmgPreconditioner::apply(std::span<const Real> r, std::span<Real> z) {
     Impl& m = *impl_;
+    if (m.opt.threaded_cycle) {
+        m.cycle.apply(r, z);
+        return;
+    }
     double* rd = Impl::data_of(m.r);
     double* zd = Impl::data_of(m.z);
     std::memcpy(rd, r.data(), sizeof(double) * static_cast<std::size_t>(m.n));

@@ -26,6 +26,9 @@ struct AmgOptions {
     // level: 7 CG iterations, 0.050 s setup + 0.035 s; drop 0.3 with one aggressive level:
     // 18 iterations, 0.013 + 0.027 s (cold start, 2 threads)
     double drop = 0.3;
+    // true: the V-cycle runs on our threads (MultigridCycle: l1 hybrid Gauss-Seidel in fixed
+    // blocks) on hypre's hierarchy, which is then freed; false: hypre's own one-core cycle
+    bool threaded_cycle = true;
 };
 
 /// The sparser SPD copy of A described at AmgOptions::drop.

@@ -414,6 +414,8 @@ std::vector<BadScene> bad_scenes() {
             {"expected one of \"viridis\", \"cividis\", \"jet\", got \"rainbow\""}),
         bad("UnknownSolverType", patched(R"({"solver": {"type": "cg"}})"), "/solver/type",
             {"expected one of \"jacobi-pcg\", \"ic-pcg\", \"amg-pcg\", \"cholmod\", got \"cg\""}),
+        bad("UnknownAmgCycle", patched(R"({"solver": {"amg_cycle": "w-cycle"}})"), "/solver/amg_cycle",
+            {"expected one of \"threaded\", \"hypre\", got \"w-cycle\""}),
         bad("MisspeltWallTypeSuggests",
             patched(R"({"walls": [{"type": "tnak", "min": [0, 0], "max": [1, 0.5]}]})"),
             "/walls/0/type", {"(did you mean \"tank\"?)"}),

@@ -1,0 +1,156 @@
+#include "multigrid_cycle.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace isph {
+
+namespace {
+// Below this many rows a level's loops run on one thread: waking the team costs more than them.
+constexpr Index kParallelRows = 8192;
+
+template <class F>
+void for_rows(Index n, F&& f) {
+#pragma omp parallel for schedule(static) if (n >= kParallelRows)
+    for (Index i = 0; i < n; ++i) f(i);
+}
+
+CsrMatrix transpose(const CsrMatrix& P, Index cols) {
+    CsrMatrix R;
+    R.rows = cols;
+    R.row_ptr.assign(static_cast<std::size_t>(cols) + 1, 0);
+    for (Index k = 0; k < P.nnz(); ++k) ++R.row_ptr[P.col[k] + 1];
+    for (Index c = 0; c < cols; ++c) R.row_ptr[c + 1] += R.row_ptr[c];
+    R.col.resize(static_cast<std::size_t>(P.nnz()));
+    R.val.resize(static_cast<std::size_t>(P.nnz()));
+    std::vector<Index> fill(R.row_ptr.begin(), R.row_ptr.end() - 1);
+    for (Index i = 0; i < P.rows; ++i)  // rows of P in order: each row of R ascending
+        for (Index k = P.row_ptr[i]; k < P.row_ptr[i + 1]; ++k) {
+            const Index q = fill[P.col[k]]++;
+            R.col[q] = i;
+            R.val[q] = P.val[k];
+        }
+    return R;
+}
+}  // namespace
+
+void MultigridCycle::setup(MultigridHierarchy h) {
+    if (h.A.empty() || h.P.size() + 1 != h.A.size())
+        throw std::invalid_argument("multigrid: a hierarchy needs one interpolation per coarse level");
+    levels_.clear();
+    levels_.resize(h.A.size());
+    for (std::size_t l = 0; l < h.A.size(); ++l) {
+        Level& L = levels_[l];
+        L.A = std::move(h.A[l]);
+        const Index n = L.A.rows;
+        if (l + 1 < h.A.size()) {
+            L.P = std::move(h.P[l]);
+            if (L.P.rows != n) throw std::invalid_argument("multigrid: P does not match its level");
+            L.R = transpose(L.P, h.A[l + 1].rows);
+        }
+        const Index nb = std::max<Index>(1, n / kBlockRows);
+        L.block.resize(static_cast<std::size_t>(nb) + 1);
+        for (Index b = 0; b <= nb; ++b)
+            L.block[b] = static_cast<Index>(static_cast<long long>(n) * b / nb);
+        L.inv_l1.assign(static_cast<std::size_t>(n), 1.0);
+        for (Index b = 0; b < nb; ++b)
+            for (Index i = L.block[b]; i < L.block[b + 1]; ++i) {
+                Real d = 0, off = 0;
+                for (Index k = L.A.row_ptr[i]; k < L.A.row_ptr[i + 1]; ++k) {
+                    const Index j = L.A.col[k];
+                    if (j == i) d += L.A.val[k];
+                    else if (j < L.block[b] || j >= L.block[b + 1]) off += std::abs(L.A.val[k]);
+                }
+                if (d + off > 0) L.inv_l1[i] = 1.0 / (d + off);
+            }
+        L.b.assign(static_cast<std::size_t>(n), 0.0);
+        L.x.assign(static_cast<std::size_t>(n), 0.0);
+        L.res.assign(static_cast<std::size_t>(n), 0.0);
+        L.x_old.assign(static_cast<std::size_t>(n), 0.0);
+    }
+    const CsrMatrix& C = levels_.back().A;
+    Eigen::MatrixXd dense = Eigen::MatrixXd::Zero(C.rows, C.rows);
+    for (Index i = 0; i < C.rows; ++i)
+        for (Index k = C.row_ptr[i]; k < C.row_ptr[i + 1]; ++k) dense(i, C.col[k]) += C.val[k];
+    coarse_.compute(dense);
+}
+
+std::size_t MultigridCycle::bytes() const {
+    std::size_t s = 0;
+    auto csr = [](const CsrMatrix& M) {
+        return M.row_ptr.capacity() * sizeof(Index) + M.col.capacity() * sizeof(Index) +
+               M.val.capacity() * sizeof(Real);
+    };
+    for (const Level& L : levels_)
+        s += csr(L.A) + csr(L.P) + csr(L.R) +
+             (L.inv_l1.capacity() + L.b.capacity() + L.x.capacity() + L.res.capacity() +
+              L.x_old.capacity()) * sizeof(Real);
+    return s;
+}
+
+// One l1 hybrid Gauss-Seidel sweep of A x = b on every block (in row order forward, or in reverse
+// order backward). Off-block values are those of the sweep's start, so blocks are independent.
+void MultigridCycle::smooth(Level& L, bool forward) {
+    const CsrMatrix& A = L.A;
+    const Index n = A.rows;
+    const Index nb = static_cast<Index>(L.block.size()) - 1;
+    if (nb > 1) std::copy(L.x.begin(), L.x.end(), L.x_old.begin());
+    const Real* x_old = nb > 1 ? L.x_old.data() : L.x.data();
+    Real* x = L.x.data();
+    auto row = [&](Index i, Index lo, Index hi) {
+        Real s = L.b[i];
+        for (Index k = A.row_ptr[i]; k < A.row_ptr[i + 1]; ++k) {
+            const Index j = A.col[k];
+            s -= A.val[k] * (j >= lo && j < hi ? x[j] : x_old[j]);
+        }
+        x[i] += s * L.inv_l1[i];
+    };
+#pragma omp parallel for schedule(static) if (n >= kParallelRows && nb > 1)
+    for (Index b = 0; b < nb; ++b) {
+        const Index lo = L.block[b], hi = L.block[b + 1];
+        if (forward)
+            for (Index i = lo; i < hi; ++i) row(i, lo, hi);
+        else
+            for (Index i = hi - 1; i >= lo; --i) row(i, lo, hi);
+    }
+}
+
+void MultigridCycle::cycle(std::size_t l) {
+    Level& L = levels_[l];
+    const Index n = L.A.rows;
+    if (l + 1 == levels_.size()) {
+        Eigen::Map<const Eigen::VectorXd> b(L.b.data(), n);
+        Eigen::Map<Eigen::VectorXd>(L.x.data(), n) = coarse_.solve(b);
+        return;
+    }
+    std::fill(L.x.begin(), L.x.end(), 0.0);
+    smooth(L, true);
+    for_rows(n, [&](Index i) {
+        Real s = L.b[i];
+        for (Index k = L.A.row_ptr[i]; k < L.A.row_ptr[i + 1]; ++k) s -= L.A.val[k] * L.x[L.A.col[k]];
+        L.res[i] = s;
+    });
+    Level& C = levels_[l + 1];
+    for_rows(C.A.rows, [&](Index c) {
+        Real s = 0;
+        for (Index k = L.R.row_ptr[c]; k < L.R.row_ptr[c + 1]; ++k) s += L.R.val[k] * L.res[L.R.col[k]];
+        C.b[c] = s;
+    });
+    cycle(l + 1);
+    for_rows(n, [&](Index i) {
+        Real s = 0;
+        for (Index k = L.P.row_ptr[i]; k < L.P.row_ptr[i + 1]; ++k) s += L.P.val[k] * C.x[L.P.col[k]];
+        L.x[i] += s;
+    });
+    smooth(L, false);
+}
+
+void MultigridCycle::apply(std::span<const Real> r, std::span<Real> z) {
+    Level& F = levels_.front();
+    std::copy(r.begin(), r.end(), F.b.begin());
+    cycle(0);
+    std::copy(F.x.begin(), F.x.end(), z.begin());
+}
+
+}  // namespace isph

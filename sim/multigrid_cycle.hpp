@@ -1,0 +1,52 @@
+#pragma once
+// The V-cycle of an algebraic multigrid hierarchy, run on our threads. hypre builds the hierarchy
+// (coarsening, interpolation, Galerkin products); Debian's hypre has no OpenMP, so its own cycle
+// runs on one core while the other waits. This one smooths by l1 hybrid Gauss-Seidel over blocks
+// of a fixed size (Gauss-Seidel inside a block, Jacobi between blocks, the l1 norm of a row's
+// off-block entries added to its diagonal so that every sweep converges): the blocks do not
+// depend on the thread count, so neither do the bits.
+#include <Eigen/Dense>
+#include <span>
+#include <vector>
+
+#include "sparse_matrix.hpp"
+
+namespace isph {
+
+/// Operators of an AMG hierarchy: A[0] the finest, A.back() the coarsest; P[l] interpolates
+/// level l+1 to level l (A[l].rows x A[l+1].rows). Restriction is P^T (Galerkin: A[l+1] = P^T A P).
+struct MultigridHierarchy {
+    std::vector<CsrMatrix> A;
+    std::vector<CsrMatrix> P;
+};
+
+class MultigridCycle {
+public:
+    /// Rows of a Gauss-Seidel block. Fixed, so the smoother is the same for any thread count.
+    static constexpr Index kBlockRows = 4096;
+
+    /// Takes the hierarchy and prepares the cycle (P^T, the l1 diagonals, the coarsest factor).
+    void setup(MultigridHierarchy h);
+    /// z = M^-1 r: one V-cycle from a zero guess, forward sweeps on the way down and backward
+    /// ones on the way up, so M^-1 is symmetric positive definite (a CG preconditioner).
+    void apply(std::span<const Real> r, std::span<Real> z);
+
+    Index rows() const { return levels_.empty() ? 0 : levels_.front().A.rows; }
+    int levels() const { return static_cast<int>(levels_.size()); }
+    std::size_t bytes() const;
+
+private:
+    struct Level {
+        CsrMatrix A, P, R;            // P to this level from the next, R = P^T
+        std::vector<Real> inv_l1;     // 1 / (a_ii + sum of |a_ij| over j outside i's block)
+        std::vector<Index> block;     // block boundaries (blocks+1)
+        std::vector<Real> b, x, res, x_old;
+    };
+    void smooth(Level& L, bool forward);
+    void cycle(std::size_t l);
+
+    std::vector<Level> levels_;
+    Eigen::LDLT<Eigen::MatrixXd> coarse_;  // the coarsest level, solved exactly
+};
+
+}  // namespace isph
