@@ -34,7 +34,7 @@ inline double default_tolerance(const std::string& preset, int dimension) {
 }
 
 /// amg-pcg's V-cycle for a scene that names none: ours on two threads ("threaded": on the 1 m
-/// column the PPE solve takes 29% less time, bench/README.md), except with bodies. A floating
+/// column the PPE solve takes 18% less time, bench/README.md), except with bodies. A floating
 /// body's roll grows from round-off in both cycles (about 4x every 0.2 s at the Archimedes
 /// draft, RigidBody.FloatingBodyHoldsItsArchimedesDraft's scene), and the seed of hypre's
 /// sequential cycle is 6-10x smaller; until that instability is mended, body scenes keep it.
