@@ -751,6 +751,9 @@ class Driver {
         };
         j["ppe"] = {
             {"solver", prm_.ppe.solver},
+            {"amg_cycle", prm_.ppe.solver == "amg-pcg"
+                              ? json(prm_.ppe.amg.threaded_cycle ? "threaded" : "hypre")
+                              : json(nullptr)},
             {"tolerance", prm_.ppe.tolerance},
             {"solves", stats_.solves},
             {"iterations_mean", stats_.solves > 0

@@ -2,8 +2,9 @@
 // Algebraic multigrid V-cycle as a CG preconditioner: hypre's BoomerAMG on one MPI rank
 // (MPI_COMM_SELF). The hierarchy is set up from one matrix and can be kept for later matrices of
 // the same size (the PPE of the next steps changes little); applying it is a fixed SPD operator,
-// so CG stays valid either way. Debian's hypre has no OpenMP: setup and V-cycle are sequential,
-// hence bit-identical for any thread count.
+// so CG stays valid either way. Debian's hypre has no OpenMP: its setup and its own V-cycle are
+// sequential. By default the hierarchy is copied out and the cycle run on our threads
+// (MultigridCycle, fixed blocks); either way the bits do not depend on the thread count.
 #include <memory>
 #include <span>
 

@@ -68,7 +68,8 @@ struct RowIdentity {
     Index particles = 0;
 };
 
-/// CG preconditioned by one BoomerAMG V-cycle (hypre). The hierarchy in `cache` is rebuilt after
+/// CG preconditioned by one V-cycle on a BoomerAMG hierarchy (hypre; the cycle run by hypre or
+/// by MultigridCycle on our threads, AmgOptions::threaded_cycle). The hierarchy in `cache` is rebuilt after
 /// it has served `reuse` solves (reuse = 1: set up on every call). In between, rows are matched
 /// to the hierarchy's by particle: z = Q^T M^-1 Q r on the particles both share, Jacobi on the
 /// new unknowns. That is still an SPD preconditioner, so an old hierarchy can only cost

@@ -181,6 +181,7 @@ TEST_F(TinyRun, RunJsonHasTheReportedFields) {
                           "ppe_solve", "correction", "shifting", "render", "png", "video", "vtk"})
         EXPECT_GE(j["wall_time"][k].get<double>(), 0.0) << k;
     EXPECT_GE(j["ppe"]["iterations_mean"].get<double>(), 0.0);
+    if (j["ppe"]["solver"] == "amg-pcg") EXPECT_EQ(j["ppe"]["amg_cycle"], "threaded");  // no bodies
     EXPECT_GE(j["ppe"]["iterations_max"].get<int>(), 0);
     EXPECT_GT(j["closest_pair_min_over_d0"].get<double>(), 0.5);
     EXPECT_EQ(j["final_image_hash"].get<std::string>() + "\n", result_->out);
