@@ -12,28 +12,12 @@
 
 #include "amg_preconditioner.hpp"
 #include "ppe_solver.hpp"
+#include "test_matrices.hpp"
 
 namespace isph {
 namespace {
 
-// 9-point Laplacian of an n x n grid, Dirichlet outside (rows in grid order)
-CsrMatrix nine_point(int n) {
-    CsrMatrix A;
-    A.rows = n * n;
-    A.row_ptr.push_back(0);
-    for (int i = 0; i < n; ++i)
-        for (int j = 0; j < n; ++j) {
-            for (int di = -1; di <= 1; ++di)
-                for (int dj = -1; dj <= 1; ++dj) {
-                    const int a = i + di, b = j + dj;
-                    if (a < 0 || b < 0 || a >= n || b >= n) continue;
-                    A.col.push_back(a * n + b);
-                    A.val.push_back(di == 0 && dj == 0 ? 8.0 / 3.0 : -1.0 / 3.0);
-                }
-            A.row_ptr.push_back(static_cast<Index>(A.col.size()));
-        }
-    return A;
-}
+using test::nine_point;
 
 std::vector<Real> wave(Index m, double k) {
     std::vector<Real> v(static_cast<std::size_t>(m));
@@ -75,6 +59,20 @@ TEST(MultigridCycle, SymmetricPositiveAndTheSameOnOneAndTwoThreads) {
     EXPECT_EQ(0, std::memcmp(z1.data(), z1_one.data(), z1.size() * sizeof(Real)));
 }
 
+// tridiag(off, diag, off) of n rows
+CsrMatrix tridiagonal(Index n, double off, double diag) {
+    CsrMatrix A;
+    A.rows = n;
+    A.row_ptr.push_back(0);
+    for (Index i = 0; i < n; ++i) {
+        if (i > 0) { A.col.push_back(i - 1); A.val.push_back(off); }
+        A.col.push_back(i); A.val.push_back(diag);
+        if (i < n - 1) { A.col.push_back(i + 1); A.val.push_back(off); }
+        A.row_ptr.push_back(static_cast<Index>(A.col.size()));
+    }
+    return A;
+}
+
 // A two-grid cycle on the 1D Poisson matrix tridiag(-1, 2, -1) with linear interpolation
 // (Galerkin coarse matrix, solved exactly), one Gauss-Seidel sweep before and one after: as a
 // stationary iteration x <- x + M^-1 (b - A x) it reduces the error by the smoothing factor of
@@ -84,15 +82,7 @@ TEST(MultigridCycle, SymmetricPositiveAndTheSameOnOneAndTwoThreads) {
 TEST(MultigridCycle, TwoGridConvergenceFactorOfOneDimensionalPoisson) {
     const Index nc = 255, n = 2 * nc + 1;
     MultigridHierarchy h;
-    CsrMatrix A;
-    A.rows = n;
-    A.row_ptr.push_back(0);
-    for (Index i = 0; i < n; ++i) {
-        if (i > 0) { A.col.push_back(i - 1); A.val.push_back(-1); }
-        A.col.push_back(i); A.val.push_back(2);
-        if (i < n - 1) { A.col.push_back(i + 1); A.val.push_back(-1); }
-        A.row_ptr.push_back(static_cast<Index>(A.col.size()));
-    }
+    const CsrMatrix A = tridiagonal(n, -1.0, 2.0);
     CsrMatrix P;  // fine 2c+1 is coarse c; fine 2c sits halfway between coarse c-1 and c
     P.rows = n;
     P.row_ptr.push_back(0);
@@ -104,16 +94,7 @@ TEST(MultigridCycle, TwoGridConvergenceFactorOfOneDimensionalPoisson) {
         }
         P.row_ptr.push_back(static_cast<Index>(P.col.size()));
     }
-    CsrMatrix Ac;  // P^T A P = tridiag(-1/2, 1, -1/2)
-    Ac.rows = nc;
-    Ac.row_ptr.push_back(0);
-    for (Index c = 0; c < nc; ++c) {
-        if (c > 0) { Ac.col.push_back(c - 1); Ac.val.push_back(-0.5); }
-        Ac.col.push_back(c); Ac.val.push_back(1.0);
-        if (c < nc - 1) { Ac.col.push_back(c + 1); Ac.val.push_back(-0.5); }
-        Ac.row_ptr.push_back(static_cast<Index>(Ac.col.size()));
-    }
-    h.A = {A, Ac};
+    h.A = {A, tridiagonal(nc, -0.5, 1.0)};  // P^T A P
     h.P = {P};
     MultigridCycle mg;
     mg.setup(h);

@@ -2,6 +2,8 @@
 // warm start; bit-identical for any thread count.
 #include "ppe_solver.hpp"
 
+#include "test_matrices.hpp"
+
 #include <gtest/gtest.h>
 #include <omp.h>
 
@@ -151,40 +153,6 @@ TEST(PpeSolverIc, SameSolutionInFewerIterationsAndBitIdentical) {
 namespace isph {
 namespace {
 
-// 9-point Laplacian (Dirichlet outside) over the cells of an n x n grid where keep(i, j), rows
-// in grid order: a stand-in for the PPE's unknowns, which change as particles reach the surface.
-// particle_of_row gets each row's grid index.
-template <class Keep>
-CsrMatrix poisson_on(int n, Keep keep, std::vector<Index>& particle_of_row, double diag_shift) {
-    std::vector<Index> row(static_cast<std::size_t>(n) * n, -1);
-    particle_of_row.clear();
-    for (int i = 0; i < n; ++i)
-        for (int j = 0; j < n; ++j)
-            if (keep(i, j)) {
-                row[i * n + j] = static_cast<Index>(particle_of_row.size());
-                particle_of_row.push_back(i * n + j);
-            }
-    CsrMatrix A;
-    A.rows = static_cast<Index>(particle_of_row.size());
-    A.row_ptr.push_back(0);
-    for (const Index g : particle_of_row) {
-        const int i = g / n, j = g % n;
-        for (int di = -1; di <= 1; ++di)
-            for (int dj = -1; dj <= 1; ++dj) {
-                const int a = i + di, b = j + dj;
-                if (di == 0 && dj == 0) {
-                    A.col.push_back(row[g]);
-                    A.val.push_back(8.0 / 3.0 + diag_shift * ((i * 5 + j) % 3));
-                } else if (a >= 0 && b >= 0 && a < n && b < n && row[a * n + b] >= 0) {
-                    A.col.push_back(row[a * n + b]);
-                    A.val.push_back(-1.0 / 3.0);
-                }
-            }
-        A.row_ptr.push_back(static_cast<Index>(A.col.size()));
-    }
-    return A;
-}
-
 double max_rel_diff(const std::vector<Real>& a, const std::vector<Real>& b) {
     double err = 0, nrm = 0;
     for (std::size_t i = 0; i < a.size(); ++i) {
@@ -210,11 +178,11 @@ TEST(PpeSolverAmg, SameSolutionInFewIterationsAndBitIdentical) {
 TEST(PpeSolverAmg, KeptHierarchyServesChangedUnknowns) {
     const int n = 120;
     std::vector<Index> rows1, rows2;
-    const CsrMatrix A1 = poisson_on(n, [&](int i, int) { return i < n - 10; }, rows1, 0.0);
+    const CsrMatrix A1 = test::poisson_on(n, [&](int i, int) { return i < n - 10; }, rows1, 0.0);
     const CsrMatrix A2 =
-        poisson_on(n, [&](int i, int j) { return i < n - 5 && !(i > 100 && j < 20); }, rows2, 0.02);
+        test::poisson_on(n, [&](int i, int j) { return i < n - 5 && !(i > 100 && j < 20); }, rows2, 0.02);
     std::vector<Index> rows3;
-    const CsrMatrix A3 = poisson_on(
+    const CsrMatrix A3 = test::poisson_on(
         n, [&](int i, int j) { return i < n - 9 && !(i > n - 14 && (i * 7 + j * 13) % 23 == 0); },
         rows3, 0.005);
     ASSERT_NE(A1.rows, A2.rows);
