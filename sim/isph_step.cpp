@@ -38,6 +38,7 @@ void resize_workspace(StepWorkspace<D>& ws, std::size_t n) {
     ws.shift.resize(n);
     ws.collision_du.resize(n);
     ws.g_body.resize(n);
+    ws.waterline_share.assign(n, 0.0);
     ws.dry.assign(n, 0);
 }
 
@@ -224,7 +225,7 @@ StepReport advance(const Params<D>& prm, SimState<D>& s, StepWorkspace<D>& ws, R
 
     // 4. predictor, eq. (2.15): u* = u^n + dt (nu lap u + g); walls keep their velocity; body
     // particles feel the gravity of body_gravity()
-    if (!prm.bodies.empty()) body_gravity<D>(prm, pa, ws.nbrs, ws.g_body, ws.dry);
+    if (!prm.bodies.empty()) body_gravity<D>(prm, pa, ws.nbrs, ws.g_body, ws.dry, ws.waterline_share);
     const std::span<const std::uint8_t> dry_span =
         prm.bodies.empty() ? std::span<const std::uint8_t>{} : std::span<const std::uint8_t>(ws.dry);
     if (offset_surface) {
@@ -357,7 +358,7 @@ StepReport advance(const Params<D>& prm, SimState<D>& s, StepWorkspace<D>& ws, R
     // 7b. rigid bodies, eqs. (2.17)-(2.22): body particles replaced by the rigid motion of their
     // body, which moves as a whole to t + dt
     if (!prm.bodies.empty()) {
-        move_rigid_bodies<D>(prm, s.bodies, pa, ws.g_body, dt);
+        move_rigid_bodies<D>(prm, s.bodies, pa, ws.g_body, ws.waterline_share, dt);
         body_wall_contact<D>(prm, s.bodies, pa, ws.nbrs);
         rep.times.bodies = since(t0);
     }

@@ -32,7 +32,8 @@ void make_rigid_body(const Particles<D>& pa, BodyModel<D>& model, BodyState<D>& 
 
 template <int D>
 void body_gravity(const Params<D>& prm, const Particles<D>& pa, const NeighbourList<D>& nb,
-                  std::span<Vec<D>> g_body, std::span<std::uint8_t> dry) {
+                  std::span<Vec<D>> g_body, std::span<std::uint8_t> dry,
+                  std::span<Real> waterline_share) {
     const Real gn = prm.g.norm();
     const Vec<D> up = gn > 0 ? Vec<D>(-prm.g / gn) : Vec<D>::UnitY();
     for (const BodyModel<D>& model : prm.bodies) {
@@ -45,7 +46,11 @@ void body_gravity(const Params<D>& prm, const Particles<D>& pa, const NeighbourL
             for (Index i : model.particles)
                 for (Index k = nb.begin(i); k < nb.end(i) && !touches; ++k)
                     touches = pa.kind[nb.j[k]] == Kind::Fluid;
-            for (Index i : model.particles) { g_body[i] = prm.g; dry[i] = !touches; }
+            for (Index i : model.particles) {
+                g_body[i] = prm.g;
+                dry[i] = !touches;
+                waterline_share[i] = 0;
+            }
             continue;
         }
         // waterline: the highest fluid particle within the support of one of the body's
@@ -65,6 +70,12 @@ void body_gravity(const Params<D>& prm, const Particles<D>& pa, const NeighbourL
                 wet = pa.kind[nb.j[k]] == Kind::Fluid && nb.pair[k].r_ij.squaredNorm() < touch2;
             g_body[i] = wet ? g_wet : Vec<D>::Zero();
             dry[i] = !wet;
+            // the part of the particle's cell below the water's edge (half a spacing above the
+            // line), less what the wet flag counts: nonzero only in the band the edge crosses
+            const Real y = pa.x[i].dot(up), edge = line + 0.5 * prm.d0;
+            const Real below = std::clamp((edge - y) / prm.d0 + 0.5, 0.0, 1.0);
+            waterline_share[i] =
+                std::isfinite(line) && std::abs(edge - y) < prm.d0 ? below - (wet ? 1.0 : 0.0) : 0.0;
         }
     }
 }
@@ -86,7 +97,8 @@ void place_body_particles(const BodyModel<D>& model, const BodyState<D>& st, Par
 
 template <int D>
 void move_rigid_bodies(const Params<D>& prm, std::vector<BodyState<D>>& states, Particles<D>& pa,
-                       std::span<const Vec<D>> g_body, Real dt) {
+                       std::span<const Vec<D>> g_body, std::span<const Real> waterline_share,
+                       Real dt) {
     using Rot = Rotation<D>;
     for (std::size_t b = 0; b < prm.bodies.size(); ++b) {
         const BodyModel<D>& model = prm.bodies[b];
@@ -111,6 +123,24 @@ void move_rigid_bodies(const Params<D>& prm, std::vector<BodyState<D>>& states, 
         }
         st.force = (P - model.mass * st.velocity) / dt - G;
         st.torque = (L - Rot::apply(I, st.omega)) / dt - LG;
+        if (prm.hydrostatic_bodies) {
+            // the waterline's moment. The PPE's buoyancy acts on the wet particles, a set that a
+            // small tilt does not change (no particle crosses the edge until the body's end has
+            // moved d0/2), so it acts at a point fixed in the body, below its centre of mass for
+            // a floating body: an inverted pendulum, GM = KB - KG < 0 (a box of density ratio
+            // 0.5 rolled over at 7.4/s from round-off, bench/README.md, issue 6). The physical
+            // BM part is the buoyancy of the water the edge gains on one side and loses on the
+            // other: the cells' shares below the edge, less the wet flags, give its moment. The
+            // force keeps the PPE's buoyancy, which holds the Archimedes draft.
+            const Vec<D> b_wet = -(prm.rho0 / model.density) * prm.g;  // buoyancy per unit mass
+            typename Rot::Omega LW = Rot::zero();
+            for (std::size_t k = 0; k < model.particles.size(); ++k) {
+                const Index i = model.particles[k];
+                if (waterline_share[i] != 0)
+                    LW += Rot::moment(R * model.q_body[k], (waterline_share[i] * pa.m[i]) * b_wet);
+            }
+            st.torque += LW;
+        }
         const Vec<D> T_free = st.velocity + dt * (st.force / model.mass + prm.g);
         // the angular momentum (world frame) is what the torque changes; in 3D the inertia turns
         // with the body, so omega = I^-1 L is taken again at the new pose below (a torque-free
@@ -306,13 +336,13 @@ Real body_signed_distance(const BodyModel<D>& model, const BodyState<D>& state, 
 template void make_rigid_body<2>(const Particles<2>&, BodyModel<2>&, BodyState<2>&);
 template void make_rigid_body<3>(const Particles<3>&, BodyModel<3>&, BodyState<3>&);
 template void body_gravity<2>(const Params<2>&, const Particles<2>&, const NeighbourList<2>&,
-                              std::span<Vec<2>>, std::span<std::uint8_t>);
+                              std::span<Vec<2>>, std::span<std::uint8_t>, std::span<Real>);
 template void body_gravity<3>(const Params<3>&, const Particles<3>&, const NeighbourList<3>&,
-                              std::span<Vec<3>>, std::span<std::uint8_t>);
+                              std::span<Vec<3>>, std::span<std::uint8_t>, std::span<Real>);
 template void move_rigid_bodies<2>(const Params<2>&, std::vector<BodyState<2>>&, Particles<2>&,
-                                   std::span<const Vec<2>>, Real);
+                                   std::span<const Vec<2>>, std::span<const Real>, Real);
 template void move_rigid_bodies<3>(const Params<3>&, std::vector<BodyState<3>>&, Particles<3>&,
-                                   std::span<const Vec<3>>, Real);
+                                   std::span<const Vec<3>>, std::span<const Real>, Real);
 template int body_wall_contact<2>(const Params<2>&, std::vector<BodyState<2>>&, Particles<2>&,
                                   const NeighbourList<2>&);
 template int body_wall_contact<3>(const Params<3>&, std::vector<BodyState<3>>&, Particles<3>&,

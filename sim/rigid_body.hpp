@@ -30,9 +30,13 @@ void make_rigid_body(const Particles<D>& pa, BodyModel<D>& model, BodyState<D>& 
 /// does not see them: see hidden_pair()), and, for the paper's passive solid, for every particle
 /// of a body with no fluid within its particles' reach (a body in the air: its PPE rows then
 /// carry no hydrostatic gradient, 2D and 3D alike); else 0.
+/// `waterline_share`, under hydrostatic_bodies, is the part of a body particle's cell below the
+/// water's edge less its wet flag (in [-1, 1], nonzero only where the edge crosses the cell; 0
+/// for the passive solid): what move_rigid_bodies() needs for the waterline's moment.
 template <int D>
 void body_gravity(const Params<D>& prm, const Particles<D>& pa, const NeighbourList<D>& nb,
-                  std::span<Vec<D>> g_body, std::span<std::uint8_t> dry);
+                  std::span<Vec<D>> g_body, std::span<std::uint8_t> dry,
+                  std::span<Real> waterline_share);
 
 /// After the correction step: T (eq. 2.20) and R (eq. 2.21) from the corrected particle
 /// velocities, the body's degrees of freedom applied, the force on it recorded, the pose advanced
@@ -40,7 +44,8 @@ void body_gravity(const Params<D>& prm, const Particles<D>& pa, const NeighbourL
 /// particle put back on the rigid pose with the velocity of eq. (2.22).
 template <int D>
 void move_rigid_bodies(const Params<D>& prm, std::vector<BodyState<D>>& states, Particles<D>& pa,
-                       std::span<const Vec<D>> g_body, Real dt);
+                       std::span<const Vec<D>> g_body, std::span<const Real> waterline_share,
+                       Real dt);
 
 /// Contact with the walls, after move_rigid_bodies(): the lattice keeps a body particle d0 from
 /// the wall particles' layer (measured along the wall's normal), so wherever a body particle has

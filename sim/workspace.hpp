@@ -27,6 +27,7 @@ struct StepWorkspace {
     PpeSolverCache solver_cache;          // kept between steps: the AMG hierarchy
     std::vector<std::uint8_t> dry;        // 1: body particle above its waterline (n)
     std::vector<Vec<D>> g_body;           // gravity of each body particle in the predictor (n)
+    std::vector<Real> waterline_share;    // a body particle's cell below the water's edge, less its wet flag (n)
     std::vector<Vec<D>> shift;            // particle shifting displacement [m] (n)
     std::vector<Vec<D>> collision_du;     // particle collision velocity change [m/s] (n)
 };

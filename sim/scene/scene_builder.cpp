@@ -86,7 +86,8 @@ Params<D> make_params(const SceneSpec& spec) {
     p.ppe.max_iterations = spec.solver.max_iterations;
     p.ppe.amg_reuse = spec.solver.amg_reuse;
     p.ppe.amg.threaded_cycle =
-        spec.solver.amg_cycle.value_or(default_amg_cycle(!spec.bodies.empty())) == "threaded";
+        spec.solver.amg_cycle.value_or(default_amg_cycle(!spec.bodies.empty() && !p.hydrostatic_bodies)) ==
+        "threaded";
     p.ppe.amg.strong_threshold = D == 2 ? 0.25 : 0.5;  // hypre's advice for 2D / 3D Laplacians
     p.cfl = spec.time.cfl;
     p.dt_max = spec.time.dt_max;

@@ -34,11 +34,14 @@ inline double default_tolerance(const std::string& preset, int dimension) {
 }
 
 /// amg-pcg's V-cycle for a scene that names none: ours on two threads ("threaded": on the 1 m
-/// column the PPE solve takes 18% less time, bench/README.md), except with bodies. A floating
-/// body's roll grows from round-off in both cycles (about 4x every 0.2 s at the Archimedes
-/// draft, RigidBody.FloatingBodyHoldsItsArchimedesDraft's scene), and the seed of hypre's
-/// sequential cycle is 6-10x smaller; until that instability is mended, body scenes keep it.
-inline std::string default_amg_cycle(bool has_bodies) { return has_bodies ? "hypre" : "threaded"; }
+/// column the PPE solve takes 18% less time, bench/README.md), except for bodies of the paper's
+/// passive solid. A released float of that model rolls and drifts from round-off (to 0.026 rad
+/// and 0.14 m by 5 s with the threaded cycle, 0.017 rad and 0.04 m with hypre's, whose seed is
+/// smaller), and RigidBody.ReleasedFloatSettlesToItsArchimedesDraft's heave spread went from
+/// 2.0 to 2.8 mm against its 2.5 mm bound; until that is understood, such scenes keep hypre's.
+inline std::string default_amg_cycle(bool passive_solid_bodies) {
+    return passive_solid_bodies ? "hypre" : "threaded";
+}
 
 template <int D>
 Params<D> make_params(const SceneSpec& spec);

@@ -102,6 +102,34 @@ TEST(RigidBody, FloatingBodyHoldsItsArchimedesDraft) {
     EXPECT_LT(std::abs(r.s.bodies[0].orientation), 1e-6);
 }
 
+// The roll of that floating box (metacentric height KB + BM - KG = 0.025 + 0.067 - 0.05 =
+// 0.042 m), kicked with omega0 = 0.05 rad/s: it rocks about upright with about the amplitude
+// omega0 / omega_n, omega_n = sqrt(g GM) / k = 9.9 rad/s without the water's added inertia
+// (k^2 = (B^2 + H^2) / 12), so 5.0 mrad. Measured: 4.5-4.7 mrad, back through zero at 0.35 s.
+// Bounds: 0.5-1.5 times 5.0 mrad over 1.5 s, back through zero before 0.5 s. Without the
+// waterline's moment (move_rigid_bodies) the buoyancy acted at a point fixed in the body, below
+// its centre of mass, and the box rolled away: 72 mrad by 0.5 s.
+TEST(RigidBody, KickedFloatRocksAboutUpright) {
+    std::string t = with_body_box(fixed_body_scene(0.5), "[0.4, 0.15]", "[0.6, 0.25]");
+    t.replace(t.find("\"prescribed\""), 12, "\"free\", \"angular_velocity\": 0.05");
+    BodyRun r(t);
+    ASSERT_TRUE(r.prm.hydrostatic_bodies);
+    const Real B = 0.2, H = 0.1, GM = 0.025 + B * B / (12 * 0.05) - 0.05;
+    const Real amplitude = 0.05 / (std::sqrt(9.81 * GM) / std::sqrt((B * B + H * H) / 12));
+    Real worst = 0, back = -1;
+    r.run_to(1.5, [&](const StepReport&) {
+        const Real a = r.s.bodies[0].orientation;
+        worst = std::max(worst, std::abs(a));
+        if (back < 0 && a < 0) back = r.s.time;
+    });
+    std::printf("[ measure ] kicked float: largest tilt %.2f mrad (omega0 / omega_n %.2f), back "
+                "through zero at %.3f s\n", 1e3 * worst, 1e3 * amplitude, back);
+    EXPECT_LT(worst, 1.5 * amplitude) << "rolls away from upright";
+    EXPECT_GT(worst, 0.5 * amplitude);
+    EXPECT_GT(back, 0.0) << "never came back through upright";
+    EXPECT_LT(back, 0.5);
+}
+
 // the closest approach, over a run, of a fluid particle to a body's box (signed distance from the
 // box surface: negative inside; the box is the lattice cells of its particles, so a fluid
 // particle deeper than d0/2 has crossed the outer particle layer) and of a body particle to a
