@@ -111,8 +111,17 @@ void move_rigid_bodies(const Params<D>& prm, std::vector<BodyState<D>>& states, 
         // the predictor's gravity is swapped for the true one: what is left of the change of
         // momentum is what the fluid (and the walls' pressure) did over the step (at step start
         // the body moved rigidly with (velocity, omega): momentum M velocity, I omega)
+        // hydrostatic_bodies: the waterline's moment LW. The PPE's buoyancy acts on the wet
+        // particles, a set that a small tilt does not change (no particle crosses the edge until
+        // the body's end has moved d0/2), so it acts at a point fixed in the body, below its
+        // centre of mass for a floating body: an inverted pendulum, GM = KB - KG < 0 (a box of
+        // density ratio 0.5 rolled over at 7.4/s from round-off, bench/README.md, issue 6). The
+        // physical BM part is the buoyancy of the water the edge gains on one side and loses on
+        // the other: the cells' shares below the edge, less the wet flags, give its moment. The
+        // force keeps the PPE's buoyancy, which holds the Archimedes draft.
+        const Vec<D> b_wet = -(prm.rho0 / model.density) * prm.g;  // buoyancy per unit mass
         Vec<D> P = Vec<D>::Zero(), G = Vec<D>::Zero();
-        typename Rot::Omega L = Rot::zero(), LG = Rot::zero();
+        typename Rot::Omega L = Rot::zero(), LG = Rot::zero(), LW = Rot::zero();
         for (std::size_t k = 0; k < model.particles.size(); ++k) {
             const Index i = model.particles[k];
             const Vec<D> q = R * model.q_body[k];
@@ -120,27 +129,12 @@ void move_rigid_bodies(const Params<D>& prm, std::vector<BodyState<D>>& states, 
             L += Rot::moment(q, pa.m[i] * pa.u[i]);
             G += pa.m[i] * g_body[i];
             LG += Rot::moment(q, pa.m[i] * g_body[i]);
+            if (prm.hydrostatic_bodies && waterline_share[i] != 0)
+                LW += Rot::moment(q, (waterline_share[i] * pa.m[i]) * b_wet);
         }
         st.force = (P - model.mass * st.velocity) / dt - G;
         st.torque = (L - Rot::apply(I, st.omega)) / dt - LG;
-        if (prm.hydrostatic_bodies) {
-            // the waterline's moment. The PPE's buoyancy acts on the wet particles, a set that a
-            // small tilt does not change (no particle crosses the edge until the body's end has
-            // moved d0/2), so it acts at a point fixed in the body, below its centre of mass for
-            // a floating body: an inverted pendulum, GM = KB - KG < 0 (a box of density ratio
-            // 0.5 rolled over at 7.4/s from round-off, bench/README.md, issue 6). The physical
-            // BM part is the buoyancy of the water the edge gains on one side and loses on the
-            // other: the cells' shares below the edge, less the wet flags, give its moment. The
-            // force keeps the PPE's buoyancy, which holds the Archimedes draft.
-            const Vec<D> b_wet = -(prm.rho0 / model.density) * prm.g;  // buoyancy per unit mass
-            typename Rot::Omega LW = Rot::zero();
-            for (std::size_t k = 0; k < model.particles.size(); ++k) {
-                const Index i = model.particles[k];
-                if (waterline_share[i] != 0)
-                    LW += Rot::moment(R * model.q_body[k], (waterline_share[i] * pa.m[i]) * b_wet);
-            }
-            st.torque += LW;
-        }
+        if (prm.hydrostatic_bodies) st.torque += LW;
         const Vec<D> T_free = st.velocity + dt * (st.force / model.mass + prm.g);
         // the angular momentum (world frame) is what the torque changes; in 3D the inertia turns
         // with the body, so omega = I^-1 L is taken again at the new pose below (a torque-free
