@@ -76,19 +76,6 @@ void MultigridCycle::setup(MultigridHierarchy h) {
     coarse_.compute(dense);
 }
 
-std::size_t MultigridCycle::bytes() const {
-    std::size_t s = 0;
-    auto csr = [](const CsrMatrix& M) {
-        return M.row_ptr.capacity() * sizeof(Index) + M.col.capacity() * sizeof(Index) +
-               M.val.capacity() * sizeof(Real);
-    };
-    for (const Level& L : levels_)
-        s += csr(L.A) + csr(L.P) + csr(L.R) +
-             (L.inv_l1.capacity() + L.b.capacity() + L.x.capacity() + L.res.capacity() +
-              L.x_old.capacity()) * sizeof(Real);
-    return s;
-}
-
 // One l1 hybrid Gauss-Seidel sweep of A x = b on every block (in row order forward, or in reverse
 // order backward). Off-block values are those of the sweep's start, so blocks are independent.
 void MultigridCycle::smooth(Level& L, bool forward) {

@@ -33,7 +33,6 @@ public:
 
     Index rows() const { return levels_.empty() ? 0 : levels_.front().A.rows; }
     int levels() const { return static_cast<int>(levels_.size()); }
-    std::size_t bytes() const;
 
 private:
     struct Level {
