@@ -796,7 +796,8 @@ class Driver {
             bodies.push_back({{"name", b.name},
                               {"half_extent", {b.half_extent[0], b.half_extent[1]}},
                               {"shape", b.shape == BodyShape::Cylinder ? "cylinder" : "box"},
-                              {"radius", b.radius}});
+                              {"radius", b.radius},
+                              {"model", b.hydrostatic ? "hydrostatic" : "passive_solid"}});
         j["bodies"] = bodies;
         if (!prm_.bodies.empty()) j["fluid_pushed_out_of_bodies"] = stats_.pushed_out;
         if (spec_.figure.present) {

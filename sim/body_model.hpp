@@ -37,6 +37,9 @@ struct BodyModel {
     std::vector<Index> particles;        // its Kind::Solid particles, in index order
     std::vector<Vec<D>> q_body;          // eq. (2.18) at the initial pose (body frame) [m]
     Real friction = 0.5;                 // Coulomb coefficient of the contact with walls [-]
+    // the hydrostatic-body model (below the waterline the body carries the fluid's hydrostatic
+    // gradient in the PPE), else the paper's passive solid (see Params::hydrostatic_bodies)
+    bool hydrostatic = true;
     Real mass = 0;                       // [kg]
     typename Rot::Inertia inertia_body = Rot::zero_inertia();  // eq. (2.19), mass-weighted, body frame [kg m^2]
     Vec<D> prescribed_velocity = Vec<D>::Zero();              // Prescribed only [m/s]

@@ -1,5 +1,6 @@
 #include "isph_step.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <sstream>
 
@@ -153,7 +154,7 @@ void initialise(const Params<D>& prm, SimState<D>& s, StepWorkspace<D>& ws) {
     s.grad_p.assign(n, Vec<D>::Zero());
     for (std::size_t i = 0; i < n; ++i)
         if (pa.kind[i] != Kind::Wall && pa.p[i] > 0)
-            s.grad_p[i] = (pa.kind[i] == Kind::Solid && prm.hydrostatic_bodies ? prm.rho0
+            s.grad_p[i] = (hydrostatic_solid(prm, pa, static_cast<Index>(i)) ? prm.rho0
                                                                                : pa.rho_ref[i]) *
                           prm.g;
     // the AMG preconditioner starts MPI (~0.5 s, once per process) here, not inside a step's
@@ -247,14 +248,15 @@ StepReport advance(const Params<D>& prm, SimState<D>& s, StepWorkspace<D>& ws, R
     });
     // div u*, eq. (2.13); under the mirror rule the wall's normal flux is in the Neumann term of
     // the PPE, so walls show the particle's own velocity here (no double counting)
-    // hydrostatic_bodies: a body particle's gravity g' = rho0/rho_b g is balanced by the fluid's
+    // the hydrostatic-body model: a body particle's gravity g' = rho0/rho_b g is balanced by the fluid's
     // hydrostatic gradient (grad P / rho_b = g'), a balance the corrected Laplacian, exact for a
     // linear P, cannot see across the jump of g; so the divergence takes every particle with the
     // fluid's g, and the hydrostatic state stays the PPE's solution
     const bool mirror = prm.wall_pressure == WallPressure::MirrorNeumann;
-    const bool swap_g = prm.hydrostatic_bodies && !prm.bodies.empty();
+    const bool swap_g = std::any_of(prm.bodies.begin(), prm.bodies.end(),
+                                    [](const BodyModel<D>& b) { return b.hydrostatic; });
     auto u_div = [&](Index j) -> Vec<D> {
-        if (swap_g && pa.kind[j] == Kind::Solid) return ws.u_star[j] + dt * (prm.g - ws.g_body[j]);
+        if (swap_g && hydrostatic_solid(prm, pa, j)) return ws.u_star[j] + dt * (prm.g - ws.g_body[j]);
         return ws.u_star[j];
     };
     for_each_index(n, [&](Index i) {
@@ -324,16 +326,19 @@ StepReport advance(const Params<D>& prm, SimState<D>& s, StepWorkspace<D>& ws, R
             });
         }
         // across a body's surface in the paper's passive solid, grad P / rho is what is continuous
-        // (hydrostatic_bodies: grad P is, and the particle's own density is right)
+        // (the hydrostatic model: grad P is, and the particle's own density is right)
         const bool weighted = prm.gradient == GradientForm::CorrectedDifference &&
-                              !prm.bodies.empty() && !prm.hydrostatic_bodies;
+                              std::any_of(prm.bodies.begin(), prm.bodies.end(),
+                                          [](const BodyModel<D>& b) { return !b.hydrostatic; });
+        auto passive_solid = [&](Index j) { return pa.kind[j] == Kind::Solid && !hydrostatic_solid(prm, pa, j); };
         for_each_index(n, [&](Index i) {
             if (pa.kind[i] == Kind::Wall) return;
             const Real rho_i = pa.rho_ref[i];
-            bool mixed = false;  // a neighbour of another density (a body's surface)
+            bool mixed = false;  // a neighbour of another density across a passive solid's surface
             for (Index k = ws.nbrs.begin(i); weighted && k < ws.nbrs.end(i) && !mixed; ++k) {
                 const Index j = ws.nbrs.j[k];
-                mixed = pa.kind[j] != Kind::Wall && pa.rho_ref[j] != rho_i;
+                mixed = pa.kind[j] != Kind::Wall && pa.rho_ref[j] != rho_i &&
+                        (passive_solid(i) || passive_solid(j));
             }
             if (!mixed) {
                 pa.u[i] = ws.u_star[i] - (dt / rho_i) * grad[i];

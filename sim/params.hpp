@@ -102,7 +102,9 @@ struct Params {
     // bodies: in the PPE a body particle below the waterline carries the fluid's hydrostatic
     // gradient (gravity rho0/rho_b g, none above the waterline) and the body's own weight is
     // applied in the rigid update; false: the paper's passive solid, whose pressure grows with
-    // the body's own density and so drives a flow along its vertical faces (see rigid_body.hpp)
+    // the body's own density and so drives a flow along its vertical faces (see rigid_body.hpp).
+    // The scene's default: each body has its own choice, BodyModel::hydrostatic, which the
+    // solver reads (a scene can mix the two models)
     bool hydrostatic_bodies = true;
     // the air cannot pull on the water: where the solve gives P < 0 within 2h of the free
     // surface (flow separating at a corner, the water leaving a falling box) the fluid takes

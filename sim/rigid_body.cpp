@@ -37,7 +37,7 @@ void body_gravity(const Params<D>& prm, const Particles<D>& pa, const NeighbourL
     const Real gn = prm.g.norm();
     const Vec<D> up = gn > 0 ? Vec<D>(-prm.g / gn) : Vec<D>::UnitY();
     for (const BodyModel<D>& model : prm.bodies) {
-        if (!prm.hydrostatic_bodies) {
+        if (!model.hydrostatic) {
             // the passive solid: all wet while any fluid is within its particles' reach, else
             // all dry (then the PPE does not give its rows the hydrostatic gradient of a body in
             // water, which in the air made a spurious internal pressure and a net force, 4e-4 of
@@ -129,12 +129,12 @@ void move_rigid_bodies(const Params<D>& prm, std::vector<BodyState<D>>& states, 
             L += Rot::moment(q, pa.m[i] * pa.u[i]);
             G += pa.m[i] * g_body[i];
             LG += Rot::moment(q, pa.m[i] * g_body[i]);
-            if (prm.hydrostatic_bodies && waterline_share[i] != 0)
+            if (model.hydrostatic && waterline_share[i] != 0)
                 LW += Rot::moment(q, (waterline_share[i] * pa.m[i]) * b_wet);
         }
         st.force = (P - model.mass * st.velocity) / dt - G;
         st.torque = (L - Rot::apply(I, st.omega)) / dt - LG;
-        if (prm.hydrostatic_bodies) st.torque += LW;
+        if (model.hydrostatic) st.torque += LW;
         const Vec<D> T_free = st.velocity + dt * (st.force / model.mass + prm.g);
         // the angular momentum (world frame) is what the torque changes; in 3D the inertia turns
         // with the body, so omega = I^-1 L is taken again at the new pose below (a torque-free

@@ -20,17 +20,23 @@ namespace isph {
 template <int D>
 void make_rigid_body(const Particles<D>& pa, BodyModel<D>& model, BodyState<D>& state);
 
+/// Whether particle i is a body particle under the hydrostatic-body model (BodyModel::hydrostatic).
+template <int D>
+bool hydrostatic_solid(const Params<D>& prm, const Particles<D>& pa, Index i) {
+    return pa.kind[i] == Kind::Solid && prm.bodies[static_cast<std::size_t>(pa.body[i])].hydrostatic;
+}
+
 /// Gravity each body particle feels in the predictor [m/s^2] (other particles: untouched). The
-/// paper's passive solid: g. With prm.hydrostatic_bodies: rho0 / rho_b g below the body's
+/// paper's passive solid: g. Under the hydrostatic-body model: rho0 / rho_b g below the body's
 /// waterline (the highest fluid particle next to it) and 0 above, so that a body at rest holds
 /// the fluid's hydrostatic pressure, continuous across its faces, instead of its own column's;
 /// move_rigid_bodies() then swaps this gravity for the true one. A body with no fluid next to it
 /// is all dry (free fall is exact).
-/// `dry` is set to 1 for body particles above the waterline under hydrostatic_bodies (the fluid
+/// `dry` is set to 1 for body particles above the waterline under the hydrostatic model (the fluid
 /// does not see them: see hidden_pair()), and, for the paper's passive solid, for every particle
 /// of a body with no fluid within its particles' reach (a body in the air: its PPE rows then
 /// carry no hydrostatic gradient, 2D and 3D alike); else 0.
-/// `waterline_share`, under hydrostatic_bodies, is the part of a body particle's cell below the
+/// `waterline_share`, under the hydrostatic model, is the part of a body particle's cell below the
 /// water's edge less its wet flag (in [-1, 1], nonzero only where the edge crosses the cell; 0
 /// for the passive solid): what move_rigid_bodies() needs for the waterline's moment.
 template <int D>

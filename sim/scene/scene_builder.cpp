@@ -1,5 +1,6 @@
 #include "scene/scene_builder.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -85,9 +86,10 @@ Params<D> make_params(const SceneSpec& spec) {
     p.ppe.tolerance = spec.solver.tolerance.value_or(default_tolerance(spec.method.preset, D));
     p.ppe.max_iterations = spec.solver.max_iterations;
     p.ppe.amg_reuse = spec.solver.amg_reuse;
-    p.ppe.amg.threaded_cycle =
-        spec.solver.amg_cycle.value_or(default_amg_cycle(!spec.bodies.empty() && !p.hydrostatic_bodies)) ==
-        "threaded";
+    const bool passive_solid = std::any_of(spec.bodies.begin(), spec.bodies.end(), [&](const BodySpec& b) {
+        return !b.hydrostatic.value_or(p.hydrostatic_bodies);
+    });
+    p.ppe.amg.threaded_cycle = spec.solver.amg_cycle.value_or(default_amg_cycle(passive_solid)) == "threaded";
     p.ppe.amg.strong_threshold = D == 2 ? 0.25 : 0.5;  // hypre's advice for 2D / 3D Laplacians
     p.cfl = spec.time.cfl;
     p.dt_max = spec.time.dt_max;
@@ -118,6 +120,7 @@ Params<D> make_params(const SceneSpec& spec) {
                                               : BodyMotion::Free;
         m.density = b.density_ratio * p.rho0;
         m.friction = b.friction;
+        m.hydrostatic = b.hydrostatic.value_or(p.hydrostatic_bodies);
         m.half_extent = 0.5 * (to_vec<D>(b.box.max) - to_vec<D>(b.box.min));
         if (b.shape == "cylinder") {
             m.shape = BodyShape::Cylinder;
@@ -248,7 +251,7 @@ SimState<D> make_initial_state(const SceneSpec& spec, Params<D>& prm) {
             pa.add(x, to_vec<D>(bs.velocity), model.density * prm.volume, model.density,
                    Kind::Solid, static_cast<std::int32_t>(b));
             if (wet)
-                pa.p.back() = prm.hydrostatic_bodies ? prm.rho0 * gy * std::max<Real>(0.0, level - x[1])
+                pa.p.back() = model.hydrostatic ? prm.rho0 * gy * std::max<Real>(0.0, level - x[1])
                                                      : model.density * gy * (hi[1] - x[1]);
             int d = 0;
             while (d < D && ++idx[d] == cnt[d]) idx[d++] = 0;

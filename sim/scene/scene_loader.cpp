@@ -206,6 +206,7 @@ BodySpec read_body(JsonReader& r, const SceneSpec& s, const std::vector<BodySpec
     b.motion = r.string_or("motion", b.motion, kBodyMotions);
     b.friction = r.number_or("friction", b.friction, NumberRange::closed(0.0, 10.0));
     b.velocity = r.vector_or("velocity", b.velocity, dim);
+    b.hydrostatic = r.optional_boolean("hydrostatic");
     if (dim == 2) {
         b.angular_velocity[2] = r.number_or("angular_velocity", 0.0);
     } else {

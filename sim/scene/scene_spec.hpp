@@ -59,6 +59,8 @@ struct BodySpec {
     std::string motion = "free";   // "free" | "vertical" | "prescribed"
     Vec3d velocity{0, 0, 0};       // initial velocity (prescribed: the velocity) [m/s]
     Vec3d angular_velocity{0, 0, 0};  // 2D: z component only (first entry) [rad/s]
+    std::optional<bool> hydrostatic;  // /bodies/N/hydrostatic: the hydrostatic-body model (true)
+                                      // or the paper's passive solid; unset: method.hydrostatic_bodies
 };
 
 struct PhysicsSpec {

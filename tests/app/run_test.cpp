@@ -181,10 +181,35 @@ TEST_F(TinyRun, RunJsonHasTheReportedFields) {
                           "ppe_solve", "correction", "shifting", "render", "png", "video", "vtk"})
         EXPECT_GE(j["wall_time"][k].get<double>(), 0.0) << k;
     EXPECT_GE(j["ppe"]["iterations_mean"].get<double>(), 0.0);
-    if (j["ppe"]["solver"] == "amg-pcg") EXPECT_EQ(j["ppe"]["amg_cycle"], "threaded");  // no bodies
+    if (j["ppe"]["solver"] == "amg-pcg") {
+        EXPECT_EQ(j["ppe"]["amg_cycle"], "threaded");  // no bodies
+    }
     EXPECT_GE(j["ppe"]["iterations_max"].get<int>(), 0);
     EXPECT_GT(j["closest_pair_min_over_d0"].get<double>(), 0.5);
     EXPECT_EQ(j["final_image_hash"].get<std::string>() + "\n", result_->out);
+}
+
+// run.json names each body's model: the method's default, or the body's own `hydrostatic`
+TEST(RunJson, ListsEachBodysModel) {
+    const fs::path dir = fresh_dir("body_models_" + std::to_string(::getpid()));
+    testing::write_text(dir / "scene.json", R"({
+      "name": "two_floats", "dimension": 2, "domain": {"min": [-0.1, -0.1], "max": [1.1, 0.6]},
+      "d0": 0.02, "fluid": [{"box": {"min": [0, 0], "max": [1.0, 0.2]}}],
+      "walls": [{"type": "tank", "min": [0, 0], "max": [1.0, 0.45]}],
+      "bodies": [{"name": "a", "box": {"min": [0.2, 0.14], "max": [0.4, 0.26]}, "density_ratio": 0.5},
+                 {"name": "b", "box": {"min": [0.6, 0.14], "max": [0.8, 0.26]}, "density_ratio": 0.5,
+                  "hydrostatic": false}],
+      "time": {"end": 0.02, "output_interval": 0.01},
+      "output": {"frames": false, "video": false, "particles": false}})");
+    const testing::CommandResult r =
+        run_isph(dir, quoted((dir / "scene.json").string()) + " --out " + quoted((dir / "out").string()) +
+                          " --quiet --threads 1");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const json j = json::parse(read_text(dir / "out" / "run.json"));
+    EXPECT_EQ(j["bodies"][0]["model"], "hydrostatic");
+    EXPECT_EQ(j["bodies"][1]["model"], "passive_solid");
+    EXPECT_EQ(j["ppe"]["amg_cycle"], "hypre");  // a passive solid in the scene
+    fs::remove_all(dir);
 }
 
 TEST_F(TinyRun, SameResultWithTwoThreads) {

@@ -85,6 +85,35 @@ TEST(RigidBody, FixedBodyThroughTheSurfaceLeavesStillWaterAtRest) {
     EXPECT_GT(r.s.bodies[0].force.y(), 0.0);
 }
 
+// each body takes its own model: under the paper's passive solid as the scene's default
+// (method.hydrostatic_bodies false), the same fixed body through the surface with
+// "hydrostatic": true keeps the water at rest, as above. As the passive solid, its column's
+// pressure (rho_b g from its top) exceeds the water's beside its faces (rho0 g from the surface),
+// and pushes the water along them: measured 0.17 m/s at the waterline 0.05 s in, 120 times the
+// bound. And the other way round: the stabilised default with "hydrostatic": false on the body.
+TEST(RigidBody, EachBodyKeepsItsOwnModel) {
+    const Real scale = std::sqrt(9.81 * 0.2);
+    std::string t = with_body_box(fixed_body_scene(0.5), "[0.4, 0.15]", "[0.6, 0.25]");
+    t.replace(t.find("\"motion\""), 8, "\"hydrostatic\": true, \"motion\"");
+    t.replace(t.find("\"time\""), 6, "\"method\": {\"hydrostatic_bodies\": false}, \"time\"");
+    BodyRun held(t);
+    ASSERT_FALSE(held.prm.hydrostatic_bodies);
+    ASSERT_TRUE(held.prm.bodies[0].hydrostatic);
+    held.run_to(0.5);
+    EXPECT_LT(held.fluid_speed_max(), 1e-3 * scale);
+    EXPECT_NEAR(held.s.bodies[0].force.y(), 1000.0 * 9.81 * 0.2 * 0.05, 0.005 * 98.1);
+
+    std::string u = with_body_box(fixed_body_scene(0.5), "[0.4, 0.15]", "[0.6, 0.25]");
+    u.replace(u.find("\"motion\""), 8, "\"hydrostatic\": false, \"motion\"");
+    BodyRun passive(u);
+    ASSERT_TRUE(passive.prm.hydrostatic_bodies);
+    ASSERT_FALSE(passive.prm.bodies[0].hydrostatic);
+    passive.run_to(0.05);
+    std::printf("[ measure ] fixed float: max fluid speed %.2e m/s (hydrostatic, 0.5 s), %.3f m/s "
+                "(passive solid, 0.05 s)\n", held.fluid_speed_max(), passive.fluid_speed_max());
+    EXPECT_GT(passive.fluid_speed_max(), 0.05) << "the body did not take the passive solid";
+}
+
 // Archimedes: a free body of density ratio 0.5 placed at a draft of half its height stays there
 // (the bound: within 3% of half its height), and its hydrodynamic force is its weight
 TEST(RigidBody, FloatingBodyHoldsItsArchimedesDraft) {
