@@ -330,22 +330,24 @@ StepReport advance(const Params<D>& prm, SimState<D>& s, StepWorkspace<D>& ws, R
         const bool weighted = prm.gradient == GradientForm::CorrectedDifference &&
                               std::any_of(prm.bodies.begin(), prm.bodies.end(),
                                           [](const BodyModel<D>& b) { return !b.hydrostatic; });
-        auto passive_solid = [&](Index j) { return pa.kind[j] == Kind::Solid && !hydrostatic_solid(prm, pa, j); };
         for_each_index(n, [&](Index i) {
             if (pa.kind[i] == Kind::Wall) return;
             const Real rho_i = pa.rho_ref[i];
             bool mixed = false;  // a neighbour of another density across a passive solid's surface
             for (Index k = ws.nbrs.begin(i); weighted && k < ws.nbrs.end(i) && !mixed; ++k) {
                 const Index j = ws.nbrs.j[k];
-                mixed = pa.kind[j] != Kind::Wall && pa.rho_ref[j] != rho_i &&
-                        (passive_solid(i) || passive_solid(j));
+                mixed = pa.kind[j] != Kind::Wall && pa.rho_ref[j] != rho_i && !hydrostatic_pair(prm, pa, i, j);
             }
             if (!mixed) {
                 pa.u[i] = ws.u_star[i] - (dt / rho_i) * grad[i];
                 return;
             }
             auto p_of = [&](Index j, Index) { return seen(i, j); };
-            auto rho_of = [&](Index j) { return pa.kind[j] == Kind::Wall ? rho_i : pa.rho_ref[j]; };
+            // a pair that follows the hydrostatic model (a neighbouring float of that model) keeps
+            // the particle's own density, as without the jump
+            auto rho_of = [&](Index j) {
+                return pa.kind[j] == Kind::Wall || hydrostatic_pair(prm, pa, i, j) ? rho_i : pa.rho_ref[j];
+            };
             pa.u[i] = ws.u_star[i] - dt * sph::pressure_acceleration_corrected<D>(
                                               i, ws.nbrs, prm.volume, ws.L[i], pa.p[i], rho_i,
                                               p_of, rho_of);

@@ -84,8 +84,7 @@ void assemble_pressure_poisson(const Params<D>& prm, const PpeInputs<D>& in, Ppe
             const bool wall_j = pa.kind[j] == Kind::Wall;
             const Real rho_j = wall_j ? rho_i : pa.rho_ref[j];
             const Real r2 = q.r_ij.squaredNorm();
-            const Real K = harmonic && rho_j != rho_i &&
-                                   (hydrostatic_solid(prm, pa, i) || hydrostatic_solid(prm, pa, j))
+            const Real K = harmonic && rho_j != rho_i && hydrostatic_pair(prm, pa, i, j)
                                ? sph::laplacian_weight_harmonic(V, rho_i, rho_j, r2, q.dW_r, eta2)
                                : sph::laplacian_weight(V, rho_i, rho_j, r2, q.dW_r, eta2);  // (2.16)
             c -= K * q.r_ij;

@@ -26,6 +26,15 @@ bool hydrostatic_solid(const Params<D>& prm, const Particles<D>& pa, Index i) {
     return pa.kind[i] == Kind::Solid && prm.bodies[static_cast<std::size_t>(pa.body[i])].hydrostatic;
 }
 
+/// Whether a pair across a density jump follows the hydrostatic model (harmonic weights in the
+/// PPE, grad P continuous) rather than the passive solid's (arithmetic pair density, grad P / rho
+/// continuous): a pair that touches a hydrostatic body does. The PPE and the correction step ask
+/// the same question, so the correction removes what the PPE solved for.
+template <int D>
+bool hydrostatic_pair(const Params<D>& prm, const Particles<D>& pa, Index i, Index j) {
+    return hydrostatic_solid(prm, pa, i) || hydrostatic_solid(prm, pa, j);
+}
+
 /// Gravity each body particle feels in the predictor [m/s^2] (other particles: untouched). The
 /// paper's passive solid: g. Under the hydrostatic-body model: rho0 / rho_b g below the body's
 /// waterline (the highest fluid particle next to it) and 0 above, so that a body at rest holds

@@ -114,6 +114,46 @@ TEST(RigidBody, EachBodyKeepsItsOwnModel) {
     EXPECT_GT(passive.fluid_speed_max(), 0.05) << "the body did not take the passive solid";
 }
 
+// both models in one scene: a passive-solid float held in one tank, whose face flow stirs the
+// water beside it, and a hydrostatic float held in a second tank. Each pair is treated by its
+// own body's model (the PPE's weights and the correction step's pair density), so the water
+// beside the hydrostatic float stays at rest while the passive one's moves. Two tanks and no
+// shifting: shifting scales with the scene's largest speed (Lind et al. 2012), so the passive
+// float's flow would shift the other float's surface particles too (1.6e-3 m/s at 0.1 s), and in
+// one tank its flow reaches the other float through the water (2e-5 m/s at 0.1 s, shifting off).
+// Measured after 0.1 s: 4.7e-10 m/s in the hydrostatic float's tank, 0.11 m/s in the passive
+// one's. With the correction step's density-weighted gradient applied to every pair across a
+// density jump, as when one model served the whole scene, it measured 8.6e-2 m/s. (The PPE's
+// weights on the fluid's rows, harmonic or arithmetic, do not change this rest state.)
+TEST(RigidBody, MixedModelsKeepTheirOwnPairs) {
+    BodyRun r(R"({"dimension": 2, "domain": {"min": [-0.1, -0.1], "max": [2.1, 0.6]}, "d0": 0.01,
+      "fluid": [{"box": {"min": [0, 0], "max": [0.8, 0.2]}}, {"box": {"min": [1.2, 0], "max": [2.0, 0.2]}}],
+      "walls": [{"type": "tank", "min": [0, 0], "max": [0.8, 0.45]},
+                {"type": "tank", "min": [1.2, 0], "max": [2.0, 0.45]}],
+      "method": {"shifting": {"enabled": false}},
+      "bodies": [{"name": "passive", "box": {"min": [0.3, 0.15], "max": [0.5, 0.25]},
+                  "density_ratio": 0.5, "motion": "prescribed", "hydrostatic": false},
+                 {"name": "hydrostatic", "box": {"min": [1.5, 0.15], "max": [1.7, 0.25]},
+                  "density_ratio": 0.5, "motion": "prescribed"}],
+      "time": {"end": 1.0, "output_interval": 0.1}})");
+    r.run_to(0.1);
+    auto speed_near = [&](Real x_lo, Real x_hi) {
+        Real m = 0;
+        for (std::size_t i = 0; i < r.s.particles.size(); ++i) {
+            const Vec<2>& x = r.s.particles.x[i];
+            if (r.s.particles.kind[i] == Kind::Fluid && x[0] > x_lo && x[0] < x_hi)
+                m = std::max(m, r.s.particles.u[i].norm());
+        }
+        return m;
+    };
+    const Real near_hydrostatic = speed_near(1.2, 2.0), near_passive = speed_near(0.0, 0.8);
+    std::printf("[ measure ] after 0.1 s: %.2e m/s beside the hydrostatic float, %.3f m/s beside "
+                "the passive one\n", near_hydrostatic, near_passive);
+    EXPECT_LT(near_hydrostatic, 1e-6 * std::sqrt(9.81 * 0.2));
+    EXPECT_GT(near_passive, 0.05);
+    EXPECT_NEAR(r.s.bodies[1].force.y(), 1000.0 * 9.81 * 0.2 * 0.05, 0.005 * 98.1);
+}
+
 // Archimedes: a free body of density ratio 0.5 placed at a draft of half its height stays there
 // (the issue's bound: within 3% of half its height), and its hydrodynamic force is its weight
 TEST(RigidBody, FloatingBodyHoldsItsArchimedesDraft) {
