@@ -253,10 +253,8 @@ StepReport advance(const Params<D>& prm, SimState<D>& s, StepWorkspace<D>& ws, R
     // linear P, cannot see across the jump of g; so the divergence takes every particle with the
     // fluid's g, and the hydrostatic state stays the PPE's solution
     const bool mirror = prm.wall_pressure == WallPressure::MirrorNeumann;
-    const bool swap_g = std::any_of(prm.bodies.begin(), prm.bodies.end(),
-                                    [](const BodyModel<D>& b) { return b.hydrostatic; });
     auto u_div = [&](Index j) -> Vec<D> {
-        if (swap_g && hydrostatic_solid(prm, pa, j)) return ws.u_star[j] + dt * (prm.g - ws.g_body[j]);
+        if (hydrostatic_solid(prm, pa, j)) return ws.u_star[j] + dt * (prm.g - ws.g_body[j]);
         return ws.u_star[j];
     };
     for_each_index(n, [&](Index i) {

@@ -1,7 +1,5 @@
 #include "pressure_poisson.hpp"
 
-#include <algorithm>
-
 #include "parallel.hpp"
 #include "rigid_body.hpp"
 #include "sph_operators.hpp"
@@ -25,8 +23,6 @@ void assemble_pressure_poisson(const Params<D>& prm, const PpeInputs<D>& in, Ppe
     const Real eta2 = 1e-4 * prm.kernel.h * prm.kernel.h;  // eq. (2.14): eta^2 = 0.0001 h^2
     const bool mirror = prm.wall_pressure == WallPressure::MirrorNeumann;
     const Real dt = in.dt;
-    const bool harmonic = std::any_of(prm.bodies.begin(), prm.bodies.end(),
-                                      [](const BodyModel<D>& b) { return b.hydrostatic; });
 
     // rows: unknowns in particle order. In the paper's rule, a wall particle without any fluid
     // or solid neighbour would be an isolated row (singular): it is held at P = 0 instead.
@@ -84,7 +80,7 @@ void assemble_pressure_poisson(const Params<D>& prm, const PpeInputs<D>& in, Ppe
             const bool wall_j = pa.kind[j] == Kind::Wall;
             const Real rho_j = wall_j ? rho_i : pa.rho_ref[j];
             const Real r2 = q.r_ij.squaredNorm();
-            const Real K = harmonic && rho_j != rho_i && hydrostatic_pair(prm, pa, i, j)
+            const Real K = rho_j != rho_i && hydrostatic_pair(prm, pa, i, j)
                                ? sph::laplacian_weight_harmonic(V, rho_i, rho_j, r2, q.dW_r, eta2)
                                : sph::laplacian_weight(V, rho_i, rho_j, r2, q.dW_r, eta2);  // (2.16)
             c -= K * q.r_ij;
