@@ -168,26 +168,31 @@ Index AmgPreconditioner::rows() const { return impl_->n; }
 void AmgPreconditioner::setup(const CsrMatrix& A_full) {
     ensure_mpi();
     Impl& m = *impl_;
-    CsrMatrix sparse;
-    if (m.opt.drop > 0) sparse = sparsify_lumped(A_full, m.opt.drop);
-    const CsrMatrix& Acsr = m.opt.drop > 0 ? sparse : A_full;
+    // the old hierarchy goes first: the setup's peak is the run's peak of memory
     m.release();
-    m.n = Acsr.rows;
-    if (m.n == 0) return;
-    const HYPRE_BigInt last = static_cast<HYPRE_BigInt>(m.n) - 1;
-    check(HYPRE_IJMatrixCreate(MPI_COMM_SELF, 0, last, 0, last, &m.ij_A), "matrix create");
-    HYPRE_IJMatrixSetObjectType(m.ij_A, HYPRE_PARCSR);
-    std::vector<HYPRE_Int> sizes(static_cast<std::size_t>(m.n));
-    for (Index i = 0; i < m.n; ++i) sizes[i] = static_cast<HYPRE_Int>(Acsr.row_ptr[i + 1] - Acsr.row_ptr[i]);
-    HYPRE_IJMatrixSetRowSizes(m.ij_A, sizes.data());
-    check(HYPRE_IJMatrixInitialize(m.ij_A), "matrix initialise");
-    // rows go in by the distributed-by-rows interface (a later MPI split only changes ilower/iupper)
-    std::vector<HYPRE_BigInt> rows(static_cast<std::size_t>(m.n)), cols(Acsr.col.begin(), Acsr.col.end());
-    for (Index i = 0; i < m.n; ++i) rows[i] = i;
-    check(HYPRE_IJMatrixSetValues(m.ij_A, static_cast<HYPRE_Int>(m.n), sizes.data(), rows.data(),
-                                  cols.data(), Acsr.val.data()),
-          "matrix set values");
-    check(HYPRE_IJMatrixAssemble(m.ij_A), "matrix assemble");
+    m.cycle.clear();
+    {
+        CsrMatrix sparse;
+        if (m.opt.drop > 0) sparse = sparsify_lumped(A_full, m.opt.drop);
+        const CsrMatrix& Acsr = m.opt.drop > 0 ? sparse : A_full;
+        m.n = Acsr.rows;
+        if (m.n == 0) return;
+        const HYPRE_BigInt last = static_cast<HYPRE_BigInt>(m.n) - 1;
+        check(HYPRE_IJMatrixCreate(MPI_COMM_SELF, 0, last, 0, last, &m.ij_A), "matrix create");
+        HYPRE_IJMatrixSetObjectType(m.ij_A, HYPRE_PARCSR);
+        std::vector<HYPRE_Int> sizes(static_cast<std::size_t>(m.n));
+        for (Index i = 0; i < m.n; ++i) sizes[i] = static_cast<HYPRE_Int>(Acsr.row_ptr[i + 1] - Acsr.row_ptr[i]);
+        HYPRE_IJMatrixSetRowSizes(m.ij_A, sizes.data());
+        check(HYPRE_IJMatrixInitialize(m.ij_A), "matrix initialise");
+        // rows go in by the distributed-by-rows interface (a later MPI split only changes
+        // ilower/iupper)
+        std::vector<HYPRE_BigInt> rows(static_cast<std::size_t>(m.n)), cols(Acsr.col.begin(), Acsr.col.end());
+        for (Index i = 0; i < m.n; ++i) rows[i] = i;
+        check(HYPRE_IJMatrixSetValues(m.ij_A, static_cast<HYPRE_Int>(m.n), sizes.data(), rows.data(),
+                                      cols.data(), Acsr.val.data()),
+              "matrix set values");
+        check(HYPRE_IJMatrixAssemble(m.ij_A), "matrix assemble");
+    }  // the sparsified copy and the index arrays: hypre holds the matrix now
     HYPRE_IJMatrixGetObject(m.ij_A, reinterpret_cast<void**>(&m.A));
     m.ij_r = m.make_vector();
     m.ij_z = m.make_vector();

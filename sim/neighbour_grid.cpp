@@ -5,6 +5,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "array_growth.hpp"
 #include "parallel.hpp"
 
 namespace isph {
@@ -131,8 +132,8 @@ void build_neighbours(std::span<const Vec<D>> x, const QuinticKernel<D>& kernel,
     });
     for (Index i = 0; i < n; ++i) nbrs.offset[i + 1] = nbrs.offset[i] + count[i];
     const std::size_t nnz = static_cast<std::size_t>(nbrs.offset[n]);
-    nbrs.j.resize(nnz);
-    nbrs.pair.resize(nnz);
+    resize_for_overwrite(nbrs.j, nnz);
+    resize_for_overwrite(nbrs.pair, nnz);
     nbrs.closest.resize(static_cast<std::size_t>(n));
     const typename QuinticKernel<D>::Pairwise kernel_pair(kernel);
     for_each_index(n, [&](Index i) {

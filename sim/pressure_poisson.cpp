@@ -1,5 +1,6 @@
 #include "pressure_poisson.hpp"
 
+#include "array_growth.hpp"
 #include "parallel.hpp"
 #include "rigid_body.hpp"
 #include "sph_operators.hpp"
@@ -52,8 +53,8 @@ void assemble_pressure_poisson(const Params<D>& prm, const PpeInputs<D>& in, Ppe
             c += sys.row_of_particle[nb.j[k]] >= 0 && !hidden_pair<D>(pa, in.dry, i, nb.j[k]);
         A.row_ptr[r + 1] = A.row_ptr[r] + c;
     }
-    A.col.resize(static_cast<std::size_t>(A.row_ptr[rows]));
-    A.val.resize(A.col.size());
+    resize_for_overwrite(A.col, static_cast<std::size_t>(A.row_ptr[rows]));
+    resize_for_overwrite(A.val, A.col.size());
     sys.b.resize(static_cast<std::size_t>(rows));
 
     for_each_index(rows, [&](Index r) {

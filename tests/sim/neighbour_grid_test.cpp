@@ -86,5 +86,25 @@ TEST(NeighbourGrid, IsolatedParticlesHaveEmptyRows) {
     EXPECT_EQ(nb.closest[0], std::numeric_limits<Real>::infinity());
 }
 
+// The list is the run's largest array. A step with a few more pairs than the last must not
+// double its room (std::vector's growth), which held 2.0M pairs of room for 1.0M in the 25k
+// dam break column: room grows by a sixteenth, and the rebuilt list is still the right one.
+TEST(NeighbourGrid, ListGrowsByASixteenthNotByDoubling) {
+    const Real d0 = 0.01;
+    const QuinticKernel<2> k{1.3 * d0};
+    std::vector<Vec<2>> x = jittered_cloud<2>(40, d0, 11);
+    CellGrid<2> grid;
+    NeighbourList<2> nb;
+    build_neighbours<2>(x, k, grid, nb);
+    const std::size_t first = nb.j.size();
+    for (Vec<2>& p : x) p *= 0.98;  // closer: about 4% more pairs
+    build_neighbours<2>(x, k, grid, nb);
+    const std::size_t grown = nb.j.size();
+    ASSERT_GT(grown, first);
+    EXPECT_LE(nb.j.capacity(), grown + grown / 16);
+    EXPECT_LE(nb.pair.capacity(), grown + grown / 16);
+    expect_matches_brute_force<2>(x, k);
+}
+
 }  // namespace
 }  // namespace isph
