@@ -15,6 +15,7 @@
 #include <cstring>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace isph {
@@ -215,9 +216,10 @@ void AmgPreconditioner::setup(const CsrMatrix& A_full) {
     check(HYPRE_BoomerAMGSetup(m.amg, m.A, m.r, m.z), "BoomerAMG setup");
     if (m.opt.threaded_cycle) {
         const Index n = m.n;
-        m.cycle.setup(hierarchy_of(m.amg));
-        m.release();  // hypre's copies are no longer needed
+        MultigridHierarchy h = hierarchy_of(m.amg);
+        m.release();  // hypre's copies are no longer needed (freed before the cycle's own arrays)
         m.n = n;
+        m.cycle.setup(std::move(h));
     }
 }
 
