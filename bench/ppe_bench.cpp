@@ -100,7 +100,9 @@ int main(int argc, char** argv) {
             const double t_nb = best_of(20, [&] {
                 for_each_index(np, [&](Index i) { nd[i] = sph::number_density<2>(i, nb, prm.volume, W0); });
             });
-            const double nb_bytes = double(nb.j.size()) * (4 + sizeof(Pair<2>)) + double(np) * (4 + 8);
+            // the loop streams the pairs' kernel values (W and dW/dr / r share the lines), the
+            // row offsets and the result
+            const double nb_bytes = double(nb.w.size()) * sizeof(PairWeight) + double(np) * (4 + 8);
             std::printf("{\"stream_triad_GBs\": %.2f, \"matvec_GBs\": %.2f, \"matvec_fraction\": %.2f, "
                         "\"neighbour_loop_GBs\": %.2f, \"neighbour_fraction\": %.2f, \"threads\": %d}\n",
                         stream, mv_bytes / t_mv / 1e9, mv_bytes / t_mv / 1e9 / stream,

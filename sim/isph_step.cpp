@@ -118,7 +118,7 @@ void fluid_side_gradient(const Params<D>& prm, const Particles<D>& pa, const Ste
         for (Index k = nb.begin(i); k < nb.end(i); ++k) {
             const Index j = nb.j[k];
             if (pa.kind[j] == Kind::Wall) continue;
-            const Pair<D>& q = nb.pair[k];
+            const Pair<D> q = nb.pair(i, k);
             B.noalias() -= (q.r_ij * (prm.volume * q.dW_r)) * q.r_ij.transpose();
             sum += ((pa.p[j] - pa.p[i]) * q.dW_r) * q.r_ij;
         }
@@ -317,8 +317,8 @@ StepReport advance(const Params<D>& prm, SimState<D>& s, StepWorkspace<D>& ws, R
                 for (Index k = ws.nbrs.begin(w); k < ws.nbrs.end(w); ++k) {
                     const Index i = ws.nbrs.j[k];
                     if (pa.kind[i] == Kind::Wall) continue;
-                    num += ws.nbrs.pair[k].W * seen(i, w);
-                    den += ws.nbrs.pair[k].W;
+                    num += ws.nbrs.w[k].W * seen(i, w);
+                    den += ws.nbrs.w[k].W;
                 }
                 pa.p[w] = den > 0 ? num / den : 0.0;
             });

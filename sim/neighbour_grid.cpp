@@ -41,7 +41,7 @@ void build_neighbours(std::span<const Vec<D>> x, const QuinticKernel<D>& kernel,
     const Index n = static_cast<Index>(x.size());
     const Real rc = kernel.support();
     nbrs.offset.assign(static_cast<std::size_t>(n) + 1, 0);
-    if (n == 0) { nbrs.j.clear(); nbrs.pair.clear(); nbrs.closest.clear(); return; }
+    if (n == 0) { nbrs.j.clear(); nbrs.w.clear(); nbrs.x.clear(); nbrs.closest.clear(); return; }
 
     // grid over the particles' bounding box, cells of half the support radius: the 5^D cells
     // around a particle hold (2.5 rc)^D of candidates instead of the (3 rc)^D of support-sized
@@ -133,7 +133,8 @@ void build_neighbours(std::span<const Vec<D>> x, const QuinticKernel<D>& kernel,
     for (Index i = 0; i < n; ++i) nbrs.offset[i + 1] = nbrs.offset[i] + count[i];
     const std::size_t nnz = static_cast<std::size_t>(nbrs.offset[n]);
     resize_for_overwrite(nbrs.j, nnz);
-    resize_for_overwrite(nbrs.pair, nnz);
+    resize_for_overwrite(nbrs.w, nnz);
+    nbrs.x.assign(x.begin(), x.end());
     nbrs.closest.resize(static_cast<std::size_t>(n));
     const typename QuinticKernel<D>::Pairwise kernel_pair(kernel);
     for_each_index(n, [&](Index i) {
@@ -158,7 +159,7 @@ void build_neighbours(std::span<const Vec<D>> x, const QuinticKernel<D>& kernel,
             Real W, dW;
             kernel_pair(r, W, dW);
             nbrs.j[k] = j;
-            nbrs.pair[k] = Pair<D>{rij, W, r > 0 ? dW / r : 0.0};
+            nbrs.w[k] = PairWeight{W, r > 0 ? dW / r : 0.0};
             closest = std::min(closest, r);
             ++k;
         }

@@ -1,7 +1,7 @@
 #pragma once
 // Cell-linked-list neighbour search (cells of the kernel support), rebuilt every step.
 // The result is a CSR list with each row's j sorted ascending, so every SPH sum has a fixed
-// order, and the pair geometry (r_ij = x_i - x_j, W, dW/dr / r) precomputed once.
+// order, and the kernel of each pair (W, dW/dr / r) precomputed once.
 #include <span>
 #include <vector>
 
@@ -10,8 +10,7 @@
 
 namespace isph {
 
-// Only what cannot be had cheaply from the rest is stored (32 bytes a pair in 2D): the SPH loops
-// stream this list at the memory's bandwidth, so every byte of it is time in each of them.
+// The pair geometry, as the SPH loops see it: r_ij = x_i - x_j, W(r) and dW/dr / r.
 template <int D>
 struct Pair {
     Vec<D> r_ij;  // x_i - x_j [m]
@@ -21,19 +20,33 @@ struct Pair {
     Vec<D> grad_W() const { return r_ij * dW_r; }
 };
 
+/// What the list stores of a pair: the kernel's two values (16 bytes). r_ij is not stored: it is
+/// x_i - x_j from the positions the list was built on, the same subtraction and so the same
+/// bits, and the SPH loops stream this list at the memory's bandwidth (a stored r_ij was 16 of
+/// a pair's 36 bytes in 2D, 24 of 44 in 3D).
+struct PairWeight {
+    Real W;     // W(r) [1/m^D]
+    Real dW_r;  // dW/dr / r [1/m^(D+2)]
+};
+
 template <int D>
 struct NeighbourList {
-    std::vector<Index> offset;   // row start per particle (n+1)
-    std::vector<Index> j;        // neighbour index, ascending within a row, self excluded (nnz)
-    std::vector<Pair<D>> pair;   // pair geometry (nnz)
-    std::vector<Real> closest;   // min |r_ij| of each row [m], inf for an empty row (n)
+    std::vector<Index> offset;     // row start per particle (n+1)
+    std::vector<Index> j;          // neighbour index, ascending within a row, self excluded (nnz)
+    std::vector<PairWeight> w;     // the kernel of each pair (nnz)
+    std::vector<Vec<D>> x;         // the positions the list was built on (n): a body moved
+                                   // within the step leaves its pairs' r_ij as they were
+    std::vector<Real> closest;     // min |r_ij| of each row [m], inf for an empty row (n)
 
     Index rows() const { return static_cast<Index>(offset.size()) - 1; }
     Index begin(Index i) const { return offset[i]; }
     Index end(Index i) const { return offset[i + 1]; }
+    /// the geometry of pair k of row i
+    Pair<D> pair(Index i, Index k) const { return Pair<D>{x[i] - x[j[k]], w[k].W, w[k].dW_r}; }
     std::size_t bytes() const {
         return offset.capacity() * sizeof(Index) + j.capacity() * sizeof(Index) +
-               pair.capacity() * sizeof(Pair<D>) + closest.capacity() * sizeof(Real);
+               w.capacity() * sizeof(PairWeight) + x.capacity() * sizeof(Vec<D>) +
+               closest.capacity() * sizeof(Real);
     }
 };
 

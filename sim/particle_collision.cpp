@@ -16,7 +16,7 @@ void particle_collision(const Params<D>& prm, const Particles<D>& pa, const Neig
         Vec<D> sum = Vec<D>::Zero();
         if (pa.kind[i] == Kind::Fluid) {
             for (Index k = nb.begin(i); k < nb.end(i); ++k) {
-                const Pair<D>& q = nb.pair[k];
+                const Pair<D> q = nb.pair(i, k);
                 // by r^2 first: only the few pairs closer than rc need their square root
                 const Real r2 = q.r_ij.squaredNorm();
                 if (r2 >= rc2 || !(r2 > 0)) continue;  // coincident pairs have no normal

@@ -77,7 +77,7 @@ void assemble_pressure_poisson(const Params<D>& prm, const PpeInputs<D>& in, Ppe
             // a dry body particle stands for air to the fluid: the pair drops out of the
             // Laplacian and of its consistency term alike, like a neighbour beyond the surface
             if (hidden_pair<D>(pa, in.dry, i, j)) continue;
-            const Pair<D>& q = nb.pair[k];
+            const Pair<D> q = nb.pair(i, k);
             const bool wall_j = pa.kind[j] == Kind::Wall;
             const Real rho_j = wall_j ? rho_i : pa.rho_ref[j];
             const Real r2 = q.r_ij.squaredNorm();

@@ -16,7 +16,7 @@ namespace isph::sph {
 template <int D>
 Real density(Index i, const NeighbourList<D>& nb, std::span<const Real> m, Real W0) {
     Real rho = m[i] * W0;
-    for (Index k = nb.begin(i); k < nb.end(i); ++k) rho += m[nb.j[k]] * nb.pair[k].W;
+    for (Index k = nb.begin(i); k < nb.end(i); ++k) rho += m[nb.j[k]] * nb.w[k].W;
     return rho;
 }
 
@@ -25,7 +25,7 @@ Real density(Index i, const NeighbourList<D>& nb, std::span<const Real> m, Real 
 template <int D>
 Real number_density(Index i, const NeighbourList<D>& nb, Real V, Real W0) {
     Real s = W0;
-    for (Index k = nb.begin(i); k < nb.end(i); ++k) s += nb.pair[k].W;
+    for (Index k = nb.begin(i); k < nb.end(i); ++k) s += nb.w[k].W;
     return V * s;
 }
 
@@ -36,7 +36,7 @@ Real position_divergence(Index i, const NeighbourList<D>& nb, Real V) {
     Real s = 0;
     // r dW/dr = r^2 (dW/dr / r)
     for (Index k = nb.begin(i); k < nb.end(i); ++k)
-        s -= nb.pair[k].r_ij.squaredNorm() * nb.pair[k].dW_r;
+        s -= nb.pair(i, k).r_ij.squaredNorm() * nb.pair(i, k).dW_r;
     return V * s;
 }
 
@@ -45,7 +45,7 @@ template <int D>
 Mat<D> kernel_moment(Index i, const NeighbourList<D>& nb, Real V) {
     Mat<D> B = Mat<D>::Zero();
     for (Index k = nb.begin(i); k < nb.end(i); ++k) {
-        const Pair<D>& q = nb.pair[k];
+        const Pair<D> q = nb.pair(i, k);
         B.noalias() -= (q.r_ij * (V * q.dW_r)) * q.r_ij.transpose();
     }
     return B;
@@ -68,7 +68,7 @@ Real velocity_divergence(Index i, const NeighbourList<D>& nb, Real V, const Vec<
                          UOf&& u_of) {
     Real s = 0;
     for (Index k = nb.begin(i); k < nb.end(i); ++k) {
-        const Pair<D>& q = nb.pair[k];
+        const Pair<D> q = nb.pair(i, k);
         s += (u_of(nb.j[k], k) - u_i).dot(q.r_ij) * (q.dW_r);
     }
     return V * s;
@@ -80,7 +80,7 @@ Vec<D> viscous_laplacian(Index i, const NeighbourList<D>& nb, Real V, Real nu, R
                          std::span<const Vec<D>> u) {
     Vec<D> s = Vec<D>::Zero();
     for (Index k = nb.begin(i); k < nb.end(i); ++k) {
-        const Pair<D>& q = nb.pair[k];
+        const Pair<D> q = nb.pair(i, k);
         const Real r2 = q.r_ij.squaredNorm();
         s += (r2 * q.dW_r / (r2 + eta2)) * (u[i] - u[nb.j[k]]);
     }
@@ -98,7 +98,7 @@ Vec<D> viscous_laplacian_body(Index i, const NeighbourList<D>& nb, Real V, Real 
     for (Index k = nb.begin(i); k < nb.end(i); ++k) {
         const Index j = nb.j[k];
         if (kind[j] == Kind::Solid && body[j] == body[i]) continue;
-        const Pair<D>& q = nb.pair[k];
+        const Pair<D> q = nb.pair(i, k);
         const Real r2 = q.r_ij.squaredNorm();
         s += (r2 * q.dW_r / (r2 + eta2)) * (u[i] - u[j]);
     }
@@ -127,7 +127,7 @@ Vec<D> pressure_gradient_symmetric(Index i, const NeighbourList<D>& nb, std::spa
     const Real a = P_i / (rho[i] * rho[i]);
     for (Index k = nb.begin(i); k < nb.end(i); ++k) {
         const Index j = nb.j[k];
-        const Pair<D>& q = nb.pair[k];
+        const Pair<D> q = nb.pair(i, k);
         s += (m[j] * (p_of(j, k) / (rho[j] * rho[j]) + a) * q.dW_r) * q.r_ij;
     }
     return rho[i] * s;
@@ -140,7 +140,7 @@ Vec<D> pressure_gradient_corrected(Index i, const NeighbourList<D>& nb, Real V, 
                                    Real P_i, POf&& p_of) {
     Vec<D> s = Vec<D>::Zero();
     for (Index k = nb.begin(i); k < nb.end(i); ++k) {
-        const Pair<D>& q = nb.pair[k];
+        const Pair<D> q = nb.pair(i, k);
         s += ((p_of(nb.j[k], k) - P_i) * q.dW_r) * q.r_ij;
     }
     return L * (V * s);
@@ -156,7 +156,7 @@ Vec<D> pressure_acceleration_corrected(Index i, const NeighbourList<D>& nb, Real
                                        RhoOf&& rho_of) {
     Vec<D> s = Vec<D>::Zero();
     for (Index k = nb.begin(i); k < nb.end(i); ++k) {
-        const Pair<D>& q = nb.pair[k];
+        const Pair<D> q = nb.pair(i, k);
         const Real rho_ij = 0.5 * (rho_i + rho_of(nb.j[k]));
         s += ((p_of(nb.j[k], k) - P_i) / rho_ij * q.dW_r) * q.r_ij;
     }

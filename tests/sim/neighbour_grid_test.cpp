@@ -33,7 +33,7 @@ void expect_matches_brute_force(const std::vector<Vec<D>>& x, const QuinticKerne
         longest = std::max(longest, got.size());
         Real closest = std::numeric_limits<Real>::infinity();
         for (Index q = nb.begin(i); q < nb.end(i); ++q) {
-            const Pair<D>& p = nb.pair[q];
+            const Pair<D> p = nb.pair(i, q);
             const Real r = std::sqrt((x[i] - x[nb.j[q]]).squaredNorm());
             ASSERT_EQ(p.r_ij, x[i] - x[nb.j[q]]);
             ASSERT_EQ(p.W, k.W(r)) << "r/h = " << r / k.h;
@@ -102,7 +102,7 @@ TEST(NeighbourGrid, ListGrowsByASixteenthNotByDoubling) {
     const std::size_t grown = nb.j.size();
     ASSERT_GT(grown, first);
     EXPECT_LE(nb.j.capacity(), grown + grown / 16);
-    EXPECT_LE(nb.pair.capacity(), grown + grown / 16);
+    EXPECT_LE(nb.w.capacity(), grown + grown / 16);
     expect_matches_brute_force<2>(x, k);
 }
 

@@ -88,7 +88,7 @@ TEST(SphOperators, ConsistentLaplacianVanishesForLinearFieldOnTruncatedSupport) 
     double lap = 0;
     Vec<2> c = Vec<2>::Zero();
     for (Index k = L.nb.begin(i); k < L.nb.end(i); ++k) {
-        const Pair<2>& q = L.nb.pair[k];
+        const Pair<2> q = L.nb.pair(i, k);
         const double K = sph::laplacian_weight(V, 1000, 1000, q.r_ij.squaredNorm(), q.dW_r, eta2);
         lap += K * (P(L.x[L.nb.j[k]]) - P(L.x[i]));
         c -= K * q.r_ij;
