@@ -28,7 +28,7 @@ double since(Clock::time_point& t0) {
 }
 
 template <int D>
-void resize_workspace(StepWorkspace<D>& ws, std::size_t n) {
+void resize_workspace(StepWorkspace<D>& ws, std::size_t n, bool bodies) {
     ws.rho.resize(n);
     ws.div_r.resize(n);
     ws.surface.resize(n);
@@ -38,9 +38,10 @@ void resize_workspace(StepWorkspace<D>& ws, std::size_t n) {
     ws.div_u.resize(n);
     ws.shift.resize(n);
     ws.collision_du.resize(n);
-    ws.g_body.resize(n);
-    ws.waterline_share.assign(n, 0.0);
-    ws.dry.assign(n, 0);
+    // the body stage's arrays only where there are bodies (a scene pays for what it models)
+    ws.g_body.resize(bodies ? n : 0);
+    ws.waterline_share.assign(bodies ? n : 0, 0.0);
+    ws.dry.assign(bodies ? n : 0, 0);
 }
 
 template <int D>
@@ -148,7 +149,7 @@ template <int D>
 void initialise(const Params<D>& prm, SimState<D>& s, StepWorkspace<D>& ws) {
     const Particles<D>& pa = s.particles;
     const std::size_t n = pa.size();
-    resize_workspace(ws, n);
+    resize_workspace(ws, n, !prm.bodies.empty());
     // the initial pressure is hydrostatic where it is positive: its gradient rho g is what the
     // first step lags (a body in the air starts at P = 0 with no gradient)
     s.grad_p.assign(n, Vec<D>::Zero());
@@ -171,7 +172,7 @@ StepReport advance(const Params<D>& prm, SimState<D>& s, StepWorkspace<D>& ws, R
     const Real eta2 = 1e-4 * prm.kernel.h * prm.kernel.h;
     StepReport rep;
     Clock::time_point t0 = Clock::now();
-    resize_workspace(ws, static_cast<std::size_t>(n));
+    resize_workspace(ws, static_cast<std::size_t>(n), !prm.bodies.empty());
 
     // 1. neighbours of x^n (cell-linked list, rows sorted by j)
     build_neighbours<D>(pa.x, prm.kernel, ws.grid, ws.nbrs);
