@@ -657,7 +657,7 @@ class Driver {
     // rho_i = rho_ref_i sum_j V W_ij at the current positions, eq. (2.8) in the solver's
     // number-density form (the solver's own density is that of the start of its last step).
     // The neighbours go into the solver's own list: the next step starts by building that list
-    // at these same positions, so no result changes, and a second pair list (in 3D 15 KB a
+    // at these same positions, so no result changes, and a second pair list (in 3D 5 KB a
     // particle) is never held
     std::span<const Real> summation_density() {
         const Particles<D>& pa = state_.particles;

@@ -28,6 +28,7 @@ public:
     /// Takes the hierarchy and prepares the cycle (P^T, the l1 diagonals, the coarsest factor).
     void setup(MultigridHierarchy h);
     /// Frees the hierarchy (before the next one is built, so that two are never held at once).
+    /// (The coarsest level's small dense factor stays until the next setup replaces it.)
     void clear() { levels_.clear(); }
     /// z = M^-1 r: one V-cycle from a zero guess, forward sweeps on the way down and backward
     /// ones on the way up, so M^-1 is symmetric positive definite (a CG preconditioner).

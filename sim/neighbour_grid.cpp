@@ -138,7 +138,7 @@ void build_neighbours(std::span<const Vec<D>> x, const QuinticKernel<D>& kernel,
     nbrs.closest.resize(static_cast<std::size_t>(n));
     const typename QuinticKernel<D>::Pairwise kernel_pair(kernel);
     for_each_index(n, [&](Index i) {
-        // the row's j ascending (a small int sort), then the pair geometry in that order; every
+        // the row's j ascending (a small int sort), then the kernel values in that order; every
         // candidate is written and the end advanced by is_neighbour (no branch)
         thread_local std::vector<Index> js;
         const Vec<D> xi = x[i];

@@ -14,10 +14,11 @@ struct SceneSize {
     double bytes_per_particle = 0;
 };
 
-/// Peak bytes per particle of a run: 1.5 KB of per-particle arrays plus 88 B for each
-/// neighbour pair (the pair list, the PPE matrix row and its copies). The neighbours are the
-/// lattice nodes within the kernel's support 3h: 48 in 2D at h = 1.3 d0 (5.7 KB, as measured by
-/// bench/isph-bench on the dam break) and 248 in 3D.
+/// Peak bytes per particle of a run: 768 B of per-particle arrays, step scratch and the AMG
+/// hierarchy's share, plus 32 B for each neighbour pair (20 B in the pair list with its 1/16 of
+/// room to grow, 12 B in the PPE matrix). The neighbours are the lattice nodes within the
+/// kernel's support 3h: 48 in 2D at h = 1.3 d0 (2.24 KB; bench/targets.sh measured 2.18 KB at
+/// 339k particles) and 248 in 3D (8.5 KB; the torpedo scene measured 8.4 KB).
 double bytes_per_particle(int dimension, double h_over_d0);
 
 /// The particle counts and memory of `spec` (validated by the loader).

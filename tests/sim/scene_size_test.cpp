@@ -32,10 +32,11 @@ TEST(SceneSize, BoundsTheBuiltParticleCountsOfEveryScene) {
     EXPECT_GE(scenes, 3);
 }
 
-TEST(SceneSize, MemoryPerParticleMatchesTheMeasuredTwoDimensionalFigure) {
-    // bench/isph-bench measured 5.7 KB a particle (peak RSS) on the dam break at h = 1.3 d0
-    EXPECT_NEAR(bytes_per_particle(2, 1.3) / 1024.0, 5.7, 0.3);
-    EXPECT_GT(bytes_per_particle(3, 1.3), 4 * bytes_per_particle(2, 1.3));
+TEST(SceneSize, MemoryPerParticleMatchesTheMeasuredFigures) {
+    // peak RSS at h = 1.3 d0: bench/targets.sh measured 2235 B a particle on the 339k-particle
+    // dam break column (bench/README.md, issue 6), and the torpedo scene 8.4 KB in 3D (issue 8)
+    EXPECT_NEAR(bytes_per_particle(2, 1.3), 2235.0, 0.05 * 2235.0);
+    EXPECT_NEAR(bytes_per_particle(3, 1.3) / 1024.0, 8.4, 0.05 * 8.4);
 }
 
 TEST(SceneSize, AnAbsurdSpacingGivesAHugeFiniteOrInfiniteCountNotAnOverflow) {
