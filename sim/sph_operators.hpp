@@ -35,8 +35,10 @@ template <int D>
 Real position_divergence(Index i, const NeighbourList<D>& nb, Real V) {
     Real s = 0;
     // r dW/dr = r^2 (dW/dr / r)
-    for (Index k = nb.begin(i); k < nb.end(i); ++k)
-        s -= nb.pair(i, k).r_ij.squaredNorm() * nb.pair(i, k).dW_r;
+    for (Index k = nb.begin(i); k < nb.end(i); ++k) {
+        const Pair<D> q = nb.pair(i, k);
+        s -= q.r_ij.squaredNorm() * q.dW_r;
+    }
     return V * s;
 }
 
