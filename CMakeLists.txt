@@ -14,7 +14,7 @@ option(ISPH_SANITIZE "Build with AddressSanitizer + UBSan" OFF)
 
 # -ffp-contract=off: no fused multiply-add contraction, so results do not depend on how the
 # compiler schedules a loop (part of the bit-identity guarantee across thread counts).
-add_compile_options(-Wall -Wextra -ffp-contract=off)
+add_compile_options(-Wall -Wextra -ffp-contract=off -fno-math-errno)
 if(CMAKE_BUILD_TYPE STREQUAL "Release")
   add_compile_options(-O2)
 endif()

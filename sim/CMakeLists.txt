@@ -12,3 +12,7 @@ target_include_directories(isph_sim SYSTEM PRIVATE ${CHOLMOD_INCLUDE_DIR})
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/amg_preconditioner.cpp PROPERTIES
                             COMPILE_DEFINITIONS "OMPI_SKIP_MPICXX=1;MPICH_SKIP_MPICXX=1")
 target_compile_definitions(isph_sim PUBLIC ISPH_VERSION="${PROJECT_VERSION}")
+# the neighbour search's kernel loop vectorises only if its guarded selects may be evaluated
+# unconditionally (no FP traps are enabled anywhere, so no value changes)
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/neighbour_grid.cpp PROPERTIES
+                            COMPILE_OPTIONS "-fno-trapping-math")

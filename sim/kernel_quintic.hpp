@@ -52,17 +52,30 @@ struct QuinticKernel {
         Real h, alpha, alpha_h;
         explicit Pairwise(const QuinticKernel& k) : h(k.h), alpha(k.alpha_d()), alpha_h(k.alpha_d() / k.h) {}
         void operator()(Real r, Real& W, Real& dW) const {
+            W = value(r);
+            dW = derivative(r);
+        }
+        // the two halves by value, so that a loop over pairs calling both vectorises (results
+        // through references kept the values in memory); the brackets are computed alike in
+        // both and shared by the compiler
+        // max(t, 0) on values (std::max returns a reference, a branch that kept the loop
+        // scalar); the same for every t but -0, which 3 - R, 2 - R and 1 - R never are
+        static Real bracket(Real t) { return t > 0.0 ? t : 0.0; }
+        Real value(Real r) const {
             const Real R = r / h;
-            const Real a = std::max(3.0 - R, 0.0), b = std::max(2.0 - R, 0.0),
-                       c = std::max(1.0 - R, 0.0);
+            const Real a = bracket(3.0 - R), b = bracket(2.0 - R), c = bracket(1.0 - R);
             Real w = a * a * a * a * a;
             w -= 6.0 * b * b * b * b * b;
             w += 15.0 * c * c * c * c * c;
-            W = alpha * w;
+            return alpha * w;
+        }
+        Real derivative(Real r) const {
+            const Real R = r / h;
+            const Real a = bracket(3.0 - R), b = bracket(2.0 - R), c = bracket(1.0 - R);
             Real g = -5.0 * a * a * a * a;
             g += 30.0 * b * b * b * b;
             g -= 75.0 * c * c * c * c;
-            dW = alpha_h * g;
+            return alpha_h * g;
         }
     };
 };

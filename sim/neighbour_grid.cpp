@@ -151,18 +151,30 @@ void build_neighbours(std::span<const Vec<D>> x, const QuinticKernel<D>& kernel,
             }
         });
         const std::span<const Index> row = ascending(std::span<Index>(js.data(), m));
-        Index k = nbrs.offset[i];
-        Real closest = std::numeric_limits<Real>::infinity();
-        for (const Index j : row) {
-            const Vec<D> rij = xi - x[j];
-            const Real r = std::sqrt(rij.squaredNorm());
-            Real W, dW;
-            kernel_pair(r, W, dW);
-            nbrs.j[k] = j;
-            nbrs.w[k] = PairWeight{W, r > 0 ? dW / r : 0.0};
-            closest = std::min(closest, r);
-            ++k;
+        // the kernel in two loops: a gather of |r_ij|^2, then the square root and eq. (2.11)
+        // over contiguous values, which the compiler vectorises (the same IEEE operations on
+        // the same numbers as one pair at a time, so the same bits)
+        thread_local std::vector<Real> r2;
+        if (r2.size() < static_cast<std::size_t>(m)) r2.resize(2 * static_cast<std::size_t>(m));
+        Real* const rr = r2.data();
+        const Index* const jr = row.data();
+        for (Index q = 0; q < m; ++q) rr[q] = (xi - x[jr[q]]).squaredNorm();
+        const Index k0 = nbrs.offset[i];
+        Index* const j_out = nbrs.j.data() + k0;
+        PairWeight* const w_out = nbrs.w.data() + k0;
+#pragma omp simd
+        for (Index q = 0; q < m; ++q) {
+            const Real r = std::sqrt(rr[q]);
+            rr[q] = r;
+            const Real dW = kernel_pair.derivative(r);
+            j_out[q] = jr[q];
+            w_out[q].W = kernel_pair.value(r);
+            // dW / r, 0 at r = 0, with no division to guard (a guarded one keeps the loop scalar)
+            const bool apart = r > 0;
+            w_out[q].dW_r = (apart ? dW : 0.0) / (apart ? r : 1.0);
         }
+        Real closest = std::numeric_limits<Real>::infinity();
+        for (Index q = 0; q < m; ++q) closest = std::min(closest, rr[q]);
         nbrs.closest[i] = closest;
     });
 }
