@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# The slow surface mode of long still-water runs (bench/README.md, "What the mode is"): still
+# water at H/20 (scenes/still_water.json, d0 = 0.05 m) with a kinetic-energy probe, under changes
+# of the time step, gravity, the pressure gradient and h/d0. Prints the fluid's kinetic energy
+# [J/m] every 2 s and its growth per step over the window where it grows from round-off.
+#   bash bench/still_water_mode.sh          (after scripts/build.sh; about 3 minutes on 2 cores)
+set -uo pipefail
+cd "$(dirname "$0")/.."
+out=output/still_water_mode
+mkdir -p "$out"
+run() {
+  local name=$1 end=$2 t0=$3 t1=$4; shift 4
+  build/isph-render scenes/still_water.json --out "$out/$name" --quiet --no-video \
+    --set output.frames=false --set output.particles=false --set d0=0.05 --set time.end="$end" \
+    --set time.output_interval=0.5 --set 'probes=[{"type":"kinetic_energy","name":"ke"}]' \
+    "$@" >/dev/null 2>&1
+  /usr/bin/python3 - "$out/$name" "$name" "$t0" "$t1" <<'PY'
+import csv, json, math, sys
+d, name, t0, t1 = sys.argv[1], sys.argv[2], float(sys.argv[3]), float(sys.argv[4])
+run = json.load(open(d + "/run.json"))
+rows = [(float(r[0]), float(r[1])) for r in list(csv.reader(open(d + "/probes.csv")))[1:]]
+ke = dict(rows)
+steps_per_s = run["steps"] / rows[-1][0]
+grow = ""
+if ke.get(t0, 0) > 0 and ke.get(t1, 0) > 0:
+    per_s = math.log(ke[t1] / ke[t0]) / (t1 - t0)
+    grow = f"KE x{math.exp(per_s / steps_per_s):.4f} a step ({t0:g}-{t1:g} s)"
+series = " ".join(f"{t:g}:{e:.1e}" for t, e in rows if abs(t / 2 - round(t / 2)) < 1e-9)
+print(f"{name:<22} {run['status']:<8} {steps_per_s:5.0f} steps/s  {grow}\n    {series}")
+PY
+}
+g0=(--set 'physics.g=[0.0,0.0]' --set 'fluid.0.velocity=[1e-6,1e-6]')
+run default_dt 40 24 34
+run dt_0.004 14 6 12 --set time.dt=0.004
+run dt_0.002 8 2 6 --set time.dt=0.002
+run g_over_10_dt_0.004 14 6 12 --set time.dt=0.004 --set 'physics.g=[0.0,-0.981]'
+run g0_perturbed_dt_0.004 10 4 8 --set time.dt=0.004 "${g0[@]}"
+run g0_symmetric_gradient 10 4 8 --set time.dt=0.004 "${g0[@]}" --set method.pressure_gradient=symmetric
+run g0_h_1.2 10 6 10 --set time.dt=0.004 "${g0[@]}" --set physics.h_over_d0=1.2
+run g0_h_1.5 4 0 2 --set time.dt=0.004 "${g0[@]}" --set physics.h_over_d0=1.5
