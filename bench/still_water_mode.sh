@@ -3,23 +3,34 @@
 # water at H/20 (scenes/still_water.json, d0 = 0.05 m) with a kinetic-energy probe, under changes
 # of the time step, gravity, the pressure gradient and h/d0. Prints the fluid's kinetic energy
 # [J/m] every 2 s and its growth per step over the window where it grows from round-off.
-#   bash bench/still_water_mode.sh          (after scripts/build.sh; about 3 minutes on 2 cores)
+#   bash bench/still_water_mode.sh          (after scripts/build.sh; about 1 minute on 2 cores)
+# A run that fails prints its log's tail, and the script then exits non-zero.
 set -uo pipefail
 cd "$(dirname "$0")/.."
 out=output/still_water_mode
 mkdir -p "$out"
+failed=0
 run() {
   local name=$1 end=$2 t0=$3 t1=$4; shift 4
+  rm -rf "${out:?}/$name"
+  # exit 3 is a run that diverged: it still wrote run.json and the probes up to then
   build/isph-render scenes/still_water.json --out "$out/$name" --quiet --no-video \
     --set output.frames=false --set output.particles=false --set d0=0.05 --set time.end="$end" \
     --set time.output_interval=0.5 --set 'probes=[{"type":"kinetic_energy","name":"ke"}]' \
-    "$@" >/dev/null 2>&1
-  /usr/bin/python3 - "$out/$name" "$name" "$t0" "$t1" <<'PY'
+    "$@" >"$out/$name.log" 2>&1
+  local rc=$?
+  if [ "$rc" -ne 0 ] && [ "$rc" -ne 3 ]; then
+    echo "$name: isph-render exited $rc:"; tail -5 "$out/$name.log"; failed=1; return
+  fi
+  /usr/bin/python3 - "$out/$name" "$name" "$t0" "$t1" <<'PY' || failed=1
 import csv, json, math, sys
 d, name, t0, t1 = sys.argv[1], sys.argv[2], float(sys.argv[3]), float(sys.argv[4])
 run = json.load(open(d + "/run.json"))
 rows = [(float(r[0]), float(r[1])) for r in list(csv.reader(open(d + "/probes.csv")))[1:]]
+if len(rows) < 2 or rows[-1][0] <= 0:
+    sys.exit(f"{name}: no probe rows beyond t = 0 ({run['status']})")
 ke = dict(rows)
+# a diverged run's steps include those after its last probe row: steps/s is then a little high
 steps_per_s = run["steps"] / rows[-1][0]
 grow = ""
 if ke.get(t0, 0) > 0 and ke.get(t1, 0) > 0:
@@ -38,3 +49,4 @@ run g0_perturbed_dt_0.004 10 4 8 --set time.dt=0.004 "${g0[@]}"
 run g0_symmetric_gradient 10 4 8 --set time.dt=0.004 "${g0[@]}" --set method.pressure_gradient=symmetric
 run g0_h_1.2 10 6 10 --set time.dt=0.004 "${g0[@]}" --set physics.h_over_d0=1.2
 run g0_h_1.5 4 0 2 --set time.dt=0.004 "${g0[@]}" --set physics.h_over_d0=1.5
+exit "$failed"

@@ -43,7 +43,7 @@ struct QuinticKernel {
         return g;
     }
 
-    /// W(r) and dW/dr together, the one place eq. (2.11) is written. The neighbour search keeps
+    /// W(r) and dW/dr together, eq. (2.11) (its two halves below). The neighbour search keeps
     /// one for its once-a-pair evaluation, so the normalisation is computed once, not per pair.
     /// The pieces of the spline are brackets clamped at zero, not R < 2, R < 1 branches (taken
     /// at random from pair to pair, so mispredicted); a clamped bracket adds exactly 0, and
@@ -58,9 +58,9 @@ struct QuinticKernel {
         // the two halves by value, so that a loop over pairs calling both vectorises (results
         // through references kept the values in memory); the brackets are computed alike in
         // both and shared by the compiler
-        // max(t, 0) on values (std::max returns a reference, a branch that kept the loop
-        // scalar); the same for every t but -0, which 3 - R, 2 - R and 1 - R never are
-        static Real bracket(Real t) { return t > 0.0 ? t : 0.0; }
+        // std::max(t, 0.0) on values (std::max returns a reference, a branch that kept the
+        // loop scalar): the same result for every t, NaN and -0 included
+        static Real bracket(Real t) { return t < 0.0 ? 0.0 : t; }
         Real value(Real r) const {
             const Real R = r / h;
             const Real a = bracket(3.0 - R), b = bracket(2.0 - R), c = bracket(1.0 - R);
