@@ -55,27 +55,31 @@ struct QuinticKernel {
             W = value(r);
             dW = derivative(r);
         }
-        // the two halves by value, so that a loop over pairs calling both vectorises (results
-        // through references kept the values in memory); the brackets are computed alike in
-        // both and shared by the compiler
-        // std::max(t, 0.0) on values (std::max returns a reference, a branch that kept the
-        // loop scalar): the same result for every t, NaN and -0 included
-        static Real bracket(Real t) { return t < 0.0 ? 0.0 : t; }
+        // the two halves return by value, so that a loop over pairs calling both vectorises
+        // (results through references kept the values in memory)
         Real value(Real r) const {
-            const Real R = r / h;
-            const Real a = bracket(3.0 - R), b = bracket(2.0 - R), c = bracket(1.0 - R);
-            Real w = a * a * a * a * a;
-            w -= 6.0 * b * b * b * b * b;
-            w += 15.0 * c * c * c * c * c;
+            const Brackets q = brackets(r);
+            Real w = q.a * q.a * q.a * q.a * q.a;
+            w -= 6.0 * q.b * q.b * q.b * q.b * q.b;
+            w += 15.0 * q.c * q.c * q.c * q.c * q.c;
             return alpha * w;
         }
         Real derivative(Real r) const {
-            const Real R = r / h;
-            const Real a = bracket(3.0 - R), b = bracket(2.0 - R), c = bracket(1.0 - R);
-            Real g = -5.0 * a * a * a * a;
-            g += 30.0 * b * b * b * b;
-            g -= 75.0 * c * c * c * c;
+            const Brackets q = brackets(r);
+            Real g = -5.0 * q.a * q.a * q.a * q.a;
+            g += 30.0 * q.b * q.b * q.b * q.b;
+            g -= 75.0 * q.c * q.c * q.c * q.c;
             return alpha_h * g;
+        }
+
+    private:
+        struct Brackets { Real a, b, c; };  // (3 - R)+, (2 - R)+, (1 - R)+
+        // std::max(t, 0.0) on values (std::max returns a reference, a branch that kept the
+        // loop scalar): the same result for every t, NaN and -0 included
+        static Real bracket(Real t) { return t < 0.0 ? 0.0 : t; }
+        Brackets brackets(Real r) const {
+            const Real R = r / h;
+            return {bracket(3.0 - R), bracket(2.0 - R), bracket(1.0 - R)};
         }
     };
 };
