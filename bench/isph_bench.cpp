@@ -88,9 +88,10 @@ int main(int argc, char** argv) {
                     ru.ru_maxrss / 1024.0, ru.ru_maxrss * 1024.0 / double(s.particles.size()));
         std::printf(", \"stages_s\": {\"neighbours\": %.3f, \"density\": %.3f, \"predictor\": %.3f, "
                     "\"ppe_assembly\": %.3f, \"ppe_solve\": %.3f, \"ppe_setup\": %.3f, \"correction\": %.3f, "
-                    "\"bodies\": %.3f, \"shifting\": %.3f}",
+                    "\"velocity_filter\": %.3f, \"bodies\": %.3f, \"shifting\": %.3f}",
                     times.neighbours, times.density, times.predictor, times.ppe_assembly,
-                    times.ppe_solve, times.ppe_setup, times.correction, times.bodies, times.shifting);
+                    times.ppe_solve, times.ppe_setup, times.correction, times.velocity_filter,
+                    times.bodies, times.shifting);
         if (dam) {
             const FrontFit fit = fit_front(front, read_martin_moyce(shared + "/reference/dam_break_martin_moyce.csv"));
             std::printf(", \"front_rms_unshifted\": %.4f, \"front_shift_dT\": %.3f, \"front_rms_shifted\": %.4f, "

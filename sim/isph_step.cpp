@@ -121,7 +121,7 @@ void fluid_side_gradient(const Params<D>& prm, const Particles<D>& pa, const Ste
             const Index j = nb.j[k];
             if (pa.kind[j] == Kind::Wall) continue;
             const Pair<D> q = nb.pair(i, k);
-            B.noalias() -= (q.r_ij * (prm.volume * q.dW_r)) * q.r_ij.transpose();
+            B -= sph::kernel_moment_pair<D>(q, prm.volume);
             sum += ((pa.p[j] - pa.p[i]) * q.dW_r) * q.r_ij;
         }
         grad[i] = sph::gradient_correction<D>(B) * (prm.volume * sum);
@@ -360,9 +360,13 @@ StepReport advance(const Params<D>& prm, SimState<D>& s, StepWorkspace<D>& ws, R
         }
         s.grad_p.swap(grad);
     }
-    // 7a. the velocity filter takes out the grid-scale mode the approximate projection grows
-    if (prm.velocity_filter.enabled) velocity_filter<D>(prm, pa, ws.nbrs, ws.filter, pa.u);
     rep.times.correction = since(t0);
+
+    // 7a. the velocity filter takes out the grid-scale mode the approximate projection grows
+    if (prm.velocity_filter.enabled) {
+        velocity_filter<D>(prm, pa, ws.nbrs, ws.filter, pa.u);
+        rep.times.velocity_filter = since(t0);
+    }
 
     // 7b. rigid bodies, eqs. (2.17)-(2.22): body particles replaced by the rigid motion of their
     // body, which moves as a whole to t + dt

@@ -55,7 +55,7 @@ void velocity_filter(const Params<D>& prm, const Particles<D>& pa, const Neighbo
             const Index j = nb.j[k];
             if (pa.kind[j] != Kind::Fluid) continue;
             const Pair<D> q = nb.pair(i, k);
-            B.noalias() -= (q.r_ij * (V * q.dW_r)) * q.r_ij.transpose();
+            B -= sph::kernel_moment_pair<D>(q, V);
             m1 += q.W * q.r_ij;
             w += q.W;
             sums.add(q, u[j] - u[i]);

@@ -178,7 +178,7 @@ TEST_F(TinyRun, RunJsonHasTheReportedFields) {
     for (const char* k : {"fluid", "wall", "solid", "total"})
         EXPECT_TRUE(j["particles"].contains(k)) << k;
     for (const char* k : {"total", "neighbours", "density", "predictor", "ppe_assembly",
-                          "ppe_solve", "correction", "shifting", "render", "png", "video", "vtk"})
+                          "ppe_solve", "correction", "velocity_filter", "shifting", "render", "png", "video", "vtk"})
         EXPECT_GE(j["wall_time"][k].get<double>(), 0.0) << k;
     EXPECT_GE(j["ppe"]["iterations_mean"].get<double>(), 0.0);
     if (j["ppe"]["solver"] == "amg-pcg") {
