@@ -1,0 +1,48 @@
+#!/usr/bin/env bash
+# The released float's settling (scenes/floating_box.json) to 8 s, with and without the velocity
+# filter (method.velocity_filter, eps = 0.1) and at the scene's solver tolerance 1e-9 and at 1e-10.
+# For each 1 s window of the output times it prints the draft's mean, its span (max - min, the
+# measure of RigidBody.ReleasedFloatSettlesToItsArchimedesDraft over 2-3 s, bound 2.5 mm) and its
+# RMS about the mean, in mm (Archimedes: 50 mm). bench/README.md, "The velocity filter".
+#   bash bench/float_settling.sh     (after scripts/build.sh; two runs at a time, one thread each:
+#                                     about 5 minutes on 2 cores)
+set -uo pipefail
+cd "$(dirname "$0")/.."
+out=output/float_settling
+mkdir -p "$out"
+filter='method.velocity_filter={"enabled":true,"coefficient":0.1}'
+run() {
+  local name=$1; shift
+  rm -rf "${out:?}/$name"
+  OMP_NUM_THREADS=1 build/isph-render scenes/floating_box.json --out "$out/$name" --quiet \
+    --no-video --set output.frames=false --set time.end=8.0 "$@" >"$out/$name.log" 2>&1 ||
+    { echo "$name: isph-render failed:"; tail -5 "$out/$name.log"; return 1; }
+}
+failed=0
+run no_filter & p1=$!
+run filter --set "$filter" & p2=$!
+wait $p1 || failed=1; wait $p2 || failed=1
+run no_filter_tol_1e-10 --set solver.tolerance=1e-10 & p1=$!
+run filter_tol_1e-10 --set solver.tolerance=1e-10 --set "$filter" & p2=$!
+wait $p1 || failed=1; wait $p2 || failed=1
+[ "$failed" -eq 0 ] || exit 1
+/usr/bin/python3 - "$out" <<'PY'
+import csv, math, sys
+out = sys.argv[1]
+L, depth, B, H, ratio = 3.0, 0.2, 0.2, 0.1, 0.5  # the scene's tank, water and box
+level = (L * depth + ratio * B * H) / L           # the water level the box raises
+print("draft [mm] per window: mean / span / RMS")
+for name in ["no_filter", "filter", "no_filter_tol_1e-10", "filter_tol_1e-10"]:
+    rows = list(csv.DictReader(open(f"{out}/{name}/bodies.csv")))
+    # the output times only (every 0.02 s), as the test samples them
+    series = [(float(r["time [s]"]), 1e3 * (level - (float(r["y [m]"]) - 0.5 * H))) for r in rows]
+    series = [(t, d) for t, d in series if abs(t / 0.02 - round(t / 0.02)) < 1e-6]
+    cells = []
+    for w in range(8):
+        # both ends included, as in the test's 2-3 s window
+        d = [x for t, x in series if w - 1e-9 <= t <= w + 1 + 1e-9]
+        m = sum(d) / len(d)
+        rms = math.sqrt(sum((x - m) ** 2 for x in d) / len(d))
+        cells.append(f"{w}-{w + 1} s {m:.2f}/{max(d) - min(d):.2f}/{rms:.2f}")
+    print(f"{name:<20} " + "  ".join(cells))
+PY
