@@ -4,7 +4,7 @@
 # of the time step, gravity, the pressure gradient and h/d0, and with the velocity filter
 # (method.velocity_filter, sim/velocity_filter.hpp) that takes it out. Prints the fluid's kinetic
 # energy [J/m] every 2 s and its growth per step over the window where it grows from round-off.
-#   bash bench/still_water_mode.sh          (after scripts/build.sh; about 2 minutes on 2 cores)
+#   bash bench/still_water_mode.sh          (after scripts/build.sh; about 3 minutes on 2 cores)
 # A run that fails prints its log's tail, and the script then exits non-zero.
 set -uo pipefail
 cd "$(dirname "$0")/.."
@@ -56,4 +56,9 @@ run default_dt_filter 40 24 34 "${filter[@]}"
 run default_dt_filter_0.05 40 24 34 --set 'method.velocity_filter={"enabled":true,"coefficient":0.05}'
 run dt_0.002_filter 8 2 6 --set time.dt=0.002 "${filter[@]}"
 run g0_perturbed_filter 10 4 8 --set time.dt=0.004 "${g0[@]}" "${filter[@]}"
+# every 4th step at eps = 0.4 (method.velocity_filter.interval): the same damping a step on
+# average, at a quarter of the cost
+every4=(--set 'method.velocity_filter={"enabled":true,"coefficient":0.4,"interval":4}')
+run default_dt_filter_every_4 40 24 34 "${every4[@]}"
+run dt_0.002_filter_every_4 8 2 6 --set time.dt=0.002 "${every4[@]}"
 exit "$failed"

@@ -121,7 +121,7 @@ void fluid_side_gradient(const Params<D>& prm, const Particles<D>& pa, const Ste
             const Index j = nb.j[k];
             if (pa.kind[j] == Kind::Wall) continue;
             const Pair<D> q = nb.pair(i, k);
-            B -= sph::kernel_moment_pair<D>(q, prm.volume);
+            sph::add_kernel_moment_pair<D>(B, q, prm.volume);
             sum += ((pa.p[j] - pa.p[i]) * q.dW_r) * q.r_ij;
         }
         grad[i] = sph::gradient_correction<D>(B) * (prm.volume * sum);
@@ -363,7 +363,9 @@ StepReport advance(const Params<D>& prm, SimState<D>& s, StepWorkspace<D>& ws, R
     rep.times.correction = since(t0);
 
     // 7a. the velocity filter takes out the grid-scale mode the approximate projection grows
-    if (prm.velocity_filter.enabled) {
+    // (every interval-th step: the mode grows by a fixed factor a step, so eps every k steps
+    // damps it as eps / k every step would, at 1 / k of the cost)
+    if (prm.velocity_filter.enabled && s.step % prm.velocity_filter.interval == 0) {
         velocity_filter<D>(prm, pa, ws.nbrs, ws.filter, pa.u);
         rep.times.velocity_filter = since(t0);
     }

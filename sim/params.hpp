@@ -60,7 +60,8 @@ struct ShiftingParams {
 /// of the scene's 1e-9, that heave spans 3.11 mm too
 struct VelocityFilterParams {
     bool enabled = false;
-    Real coefficient = 0.1;  // eps: the fraction of an odd-even mode taken out a step
+    Real coefficient = 0.1;  // eps: the fraction of an odd-even mode taken out each time
+    int interval = 1;        // applied on every interval-th step (s.step % interval == 0)
 };
 
 /// Particle collisions (particle_collision.hpp): pairs closer than distance d0 that approach.

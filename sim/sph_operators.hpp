@@ -42,19 +42,20 @@ Real position_divergence(Index i, const NeighbourList<D>& nb, Real V) {
     return V * s;
 }
 
-/// One pair's part of the kernel moment below, with the sign left to the sum: r_ij (x) r_ij V
-/// dW/dr / r. Loops that sum B over a subset of the neighbours (fluid only) fused with their own
-/// sums use it too, so every B is the same arithmetic.
+/// Adds one pair's part to a kernel moment (below): B -= r_ij (x) r_ij V dW/dr / r. Loops that
+/// sum B over a subset of the neighbours (fluid only), fused with their own sums, use it too, so
+/// every B is the same arithmetic. It accumulates in place: a returned matrix, subtracted, made
+/// the density stage (where kernel_moment runs) half as slow again.
 template <int D>
-Mat<D> kernel_moment_pair(const Pair<D>& q, Real V) {
-    return (q.r_ij * (V * q.dW_r)) * q.r_ij.transpose();
+void add_kernel_moment_pair(Mat<D>& B, const Pair<D>& q, Real V) {
+    B.noalias() -= (q.r_ij * (V * q.dW_r)) * q.r_ij.transpose();
 }
 
 /// Kernel moment B_i = sum_j V_j (r_j - r_i) (x) grad W_ij (identity on a full support).
 template <int D>
 Mat<D> kernel_moment(Index i, const NeighbourList<D>& nb, Real V) {
     Mat<D> B = Mat<D>::Zero();
-    for (Index k = nb.begin(i); k < nb.end(i); ++k) B -= kernel_moment_pair<D>(nb.pair(i, k), V);
+    for (Index k = nb.begin(i); k < nb.end(i); ++k) add_kernel_moment_pair<D>(B, nb.pair(i, k), V);
     return B;
 }
 

@@ -55,7 +55,7 @@ void velocity_filter(const Params<D>& prm, const Particles<D>& pa, const Neighbo
             const Index j = nb.j[k];
             if (pa.kind[j] != Kind::Fluid) continue;
             const Pair<D> q = nb.pair(i, k);
-            B -= sph::kernel_moment_pair<D>(q, V);
+            sph::add_kernel_moment_pair<D>(B, q, V);
             m1 += q.W * q.r_ij;
             w += q.W;
             sums.add(q, u[j] - u[i]);

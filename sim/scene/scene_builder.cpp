@@ -52,7 +52,8 @@ ResolvedMethod resolve_method(const MethodSpec& m, int dimension) {
                                       m.collision->restitution};
     if (m.velocity_filter)
         r.velocity_filter = VelocityFilterParams{m.velocity_filter->enabled,
-                                                 m.velocity_filter->coefficient};
+                                                 m.velocity_filter->coefficient,
+                                                 m.velocity_filter->interval};
     return r;
 }
 

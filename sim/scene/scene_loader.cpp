@@ -329,6 +329,7 @@ VelocityFilterSpec read_velocity_filter(JsonReader& r) {
     VelocityFilterSpec f;
     f.enabled = r.boolean_or("enabled", f.enabled);
     f.coefficient = r.number_or("coefficient", f.coefficient, NumberRange::open_closed(0, 1));
+    f.interval = r.integer_or("interval", f.interval, NumberRange::closed(1, 1000));
     r.finish();
     return f;
 }

@@ -91,6 +91,7 @@ struct CollisionSpec {
 struct VelocityFilterSpec {
     bool enabled = true;
     double coefficient = 0.1;  // eps in u <- u - eps R(R u)
+    int interval = 1;          // every interval-th step
 };
 
 struct MethodSpec {

@@ -105,7 +105,7 @@ TEST(SceneLoader, FullSceneReadsEverySection) {
                  "shifting": {"enabled": false, "coefficient": 1.5, "max_fraction": 0.1},
                  "collision": {"enabled": true, "distance": 0.5, "restitution": 0.4},
                  "surface_pressure": "half_spacing",
-                 "velocity_filter": {"enabled": false, "coefficient": 0.3}},
+                 "velocity_filter": {"enabled": false, "coefficient": 0.3, "interval": 4}},
       "sponge_layers": [{"start": 0.8, "end": 1.0, "rate": 12.5}],
       "time": {"end": 2, "output_interval": 0.1, "cfl": 0.25, "dt_max": 1e-3},
       "solver": {"type": "jacobi-pcg", "tolerance": 1e-8, "max_iterations": 500},
@@ -147,6 +147,7 @@ TEST(SceneLoader, FullSceneReadsEverySection) {
     ASSERT_TRUE(s.method.velocity_filter.has_value());
     EXPECT_FALSE(s.method.velocity_filter->enabled);  // not the defaults (true, 0.1)
     EXPECT_DOUBLE_EQ(s.method.velocity_filter->coefficient, 0.3);
+    EXPECT_EQ(s.method.velocity_filter->interval, 4);  // not the default 1
     ASSERT_EQ(s.sponge_layers.size(), 1u);
     EXPECT_DOUBLE_EQ(s.sponge_layers[0].start, 0.8);
     EXPECT_DOUBLE_EQ(s.sponge_layers[0].end, 1.0);
@@ -338,6 +339,12 @@ std::vector<BadScene> bad_scenes() {
             "/method/velocity_filter/enabled", {"expected"}),
         bad("VelocityFilterNotAnObject", patched(R"({"method": {"velocity_filter": true}})"),
             "/method/velocity_filter", {"expected"}),
+        bad("VelocityFilterIntervalZero",
+            patched(R"({"method": {"velocity_filter": {"interval": 0}}})"),
+            "/method/velocity_filter/interval", {"expected an integer in [1, 1000], got 0"}),
+        bad("VelocityFilterIntervalNotWhole",
+            patched(R"({"method": {"velocity_filter": {"interval": 2.5}}})"),
+            "/method/velocity_filter/interval", {"expected an integer in [1, 1000], got 2.5"}),
         bad("VelocityFilterUnknownKey",
             patched(R"({"method": {"velocity_filter": {"eps": 0.05}}})"),
             "/method/velocity_filter/eps", {"unknown key 'eps'"}),

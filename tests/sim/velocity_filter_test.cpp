@@ -224,19 +224,61 @@ TEST(VelocityFilter, OneAndTwoThreadsGiveTheSameBits) {
 // scenes/still_water.json at H/20 with 2 ms steps: without the filter the surface mode grows
 // by 1.2% of its energy a step (bench/still_water_mode.sh), and max |u| passed 4e-5 m/s at 5 s
 // and 9.7e-4 at 6 s (1.9 m/s at 8 s); with it, 2.1e-8 m/s to 6 s
-TEST(VelocityFilter, KeepsStillWaterStillAtSmallTimeSteps) {
-    test::Run2 r("still_water.json", {"d0=0.05", "time.dt=0.002", "method.velocity_filter.enabled=true"});
-    const double g = 9.81, H = 1.0;
+double still_water_u_max(const std::vector<std::string>& filter) {
+    std::vector<std::string> set = {"d0=0.05", "time.dt=0.002", "method.velocity_filter.enabled=true"};
+    set.insert(set.end(), filter.begin(), filter.end());
+    test::Run2 r("still_water.json", set);
     double u_max = 0;
     for (double t = 1.0; t <= 6.0 + 1e-12; t += 1.0) {
         r.run_to(t);
         for (std::size_t i = 0; i < r.s.particles.size(); ++i)
             if (r.s.particles.kind[i] == Kind::Fluid) u_max = std::max(u_max, r.s.particles.u[i].norm());
     }
+    return u_max;
+}
+// the core issue's still-water bound is 1e-3 sqrt(g H); this one, 1e-5 sqrt(g H) = 3.1e-5 m/s,
+// the mode passes between 4 and 5 s without the filter
+const double kStillBound = 1e-5 * std::sqrt(9.81 * 1.0);
+
+TEST(VelocityFilter, KeepsStillWaterStillAtSmallTimeSteps) {
+    const double u_max = still_water_u_max({});
     std::printf("[ measure ] still water H/20, dt 2 ms, to 6 s with the filter: max |u| %.2e m/s\n", u_max);
-    // the core issue's still-water bound is 1e-3 sqrt(g H); this one, 1e-5 sqrt(g H) = 3.1e-5
-    // m/s, the mode passes between 4 and 5 s without the filter
-    EXPECT_LT(u_max, 1e-5 * std::sqrt(g * H));
+    EXPECT_LT(u_max, kStillBound);
+}
+
+// the mode grows by a fixed factor a step, so eps = 0.4 every 4th step takes out what 0.1
+// every step does, at a quarter of the cost
+TEST(VelocityFilter, KeepsStillWaterStillEveryFourthStep) {
+    const double u_max = still_water_u_max({"method.velocity_filter.coefficient=0.4",
+                                            "method.velocity_filter.interval=4"});
+    std::printf("[ measure ] the same, eps 0.4 every 4th step: max |u| %.2e m/s\n", u_max);
+    EXPECT_LT(u_max, kStillBound);
+}
+
+// interval k: the filter acts on the steps whose count (before the step) is a multiple of k.
+// From one state, the first step (count 0) with interval 3 is that of interval 1 to the bit and
+// not that of no filter; the second (count 1) is that of no filter's second step taken from the
+// filtered state, to the bit
+TEST(VelocityFilter, ActsOnEveryIntervalthStepOnly) {
+    const std::vector<std::string> base = {"d0=0.05", "time.dt=0.002",
+                                           "fluid.0.velocity=[1e-3,-1e-3]"};
+    auto run = [&](const std::vector<std::string>& extra) {
+        std::vector<std::string> set = base;
+        set.insert(set.end(), extra.begin(), extra.end());
+        return test::Run2("still_water.json", set);
+    };
+    test::Run2 every = run({"method.velocity_filter.enabled=true"});
+    test::Run2 third = run({"method.velocity_filter.enabled=true", "method.velocity_filter.interval=3"});
+    test::Run2 none = run({});
+    for (test::Run2* r : {&every, &third, &none}) r->run_to(0.002);
+    EXPECT_EQ(test::state_hash<2>(third.s), test::state_hash<2>(every.s));
+    EXPECT_NE(test::state_hash<2>(third.s), test::state_hash<2>(none.s));
+    // no filter's second step from the filtered state: the same workspace-free restart
+    none.s = third.s;
+    for (test::Run2* r : {&third, &none}) r->run_to(0.004);
+    EXPECT_EQ(test::state_hash<2>(third.s), test::state_hash<2>(none.s));
+    every.run_to(0.004);
+    EXPECT_NE(test::state_hash<2>(third.s), test::state_hash<2>(every.s));
 }
 
 }  // namespace
