@@ -44,8 +44,8 @@ Real position_divergence(Index i, const NeighbourList<D>& nb, Real V) {
 
 /// Adds one pair's part to a kernel moment (below): B -= r_ij (x) r_ij V dW/dr / r. Loops that
 /// sum B over a subset of the neighbours (fluid only), fused with their own sums, use it too, so
-/// every B is the same arithmetic. It accumulates in place: a returned matrix, subtracted, made
-/// the density stage (where kernel_moment runs) half as slow again.
+/// every B is the same arithmetic. It accumulates in place, as the loops did before: a returned
+/// matrix, subtracted, measured slower in the density stage (where kernel_moment runs).
 template <int D>
 void add_kernel_moment_pair(Mat<D>& B, const Pair<D>& q, Real V) {
     B.noalias() -= (q.r_ij * (V * q.dW_r)) * q.r_ij.transpose();
