@@ -2,8 +2,9 @@
 # The released float's settling (scenes/floating_box.json) to 8 s, with and without the velocity
 # filter (method.velocity_filter, eps = 0.1) and at the scene's solver tolerance 1e-9 and at 1e-10.
 # For each 1 s window of the output times it prints the draft's mean, its span (max - min, the
-# measure of RigidBody.ReleasedFloatSettlesToItsArchimedesDraft over 2-3 s, bound 2.5 mm) and its
-# RMS about the mean, in mm (Archimedes: 50 mm). bench/README.md, "The velocity filter".
+# measure of RigidBody.ReleasedFloatSettlesToItsArchimedesDraft over 2-3 s, bound 2.5 mm, which
+# samples every step, so its span is a little larger) and its RMS about the mean, in mm
+# (Archimedes: 50 mm). bench/README.md, "The longer window".
 #   bash bench/float_settling.sh     (after scripts/build.sh; two runs at a time, one thread each:
 #                                     about 5 minutes on 2 cores)
 set -uo pipefail
@@ -34,9 +35,8 @@ level = (L * depth + ratio * B * H) / L           # the water level the box rais
 print("draft [mm] per window: mean / span / RMS")
 for name in ["no_filter", "filter", "no_filter_tol_1e-10", "filter_tol_1e-10"]:
     rows = list(csv.DictReader(open(f"{out}/{name}/bodies.csv")))
-    # the output times only (every 0.02 s), as the test samples them
+    # bodies.csv has a row at each output time (every 0.02 s)
     series = [(float(r["time [s]"]), 1e3 * (level - (float(r["y [m]"]) - 0.5 * H))) for r in rows]
-    series = [(t, d) for t, d in series if abs(t / 0.02 - round(t / 0.02)) < 1e-6]
     cells = []
     for w in range(8):
         # both ends included, as in the test's 2-3 s window

@@ -44,7 +44,7 @@ PY
 g0=(--set 'physics.g=[0.0,0.0]' --set 'fluid.0.velocity=[1e-6,1e-6]')
 run default_dt 40 24 34
 run dt_0.004 14 6 12 --set time.dt=0.004
-run dt_0.002 8 2 6 --set time.dt=0.002
+run dt_0.002 12 2 6 --set time.dt=0.002  # to 12 s: the run completes, churning
 run g_over_10_dt_0.004 14 6 12 --set time.dt=0.004 --set 'physics.g=[0.0,-0.981]'
 run g0_perturbed_dt_0.004 10 4 8 --set time.dt=0.004 "${g0[@]}"
 run g0_symmetric_gradient 10 4 8 --set time.dt=0.004 "${g0[@]}" --set method.pressure_gradient=symmetric

@@ -365,7 +365,7 @@ StepReport advance(const Params<D>& prm, SimState<D>& s, StepWorkspace<D>& ws, R
     // 7a. the velocity filter takes out the grid-scale mode the approximate projection grows
     // (every interval-th step: the mode grows by a fixed factor a step, so eps every k steps
     // damps it as eps / k every step would, at 1 / k of the cost)
-    if (prm.velocity_filter.enabled && s.step % prm.velocity_filter.interval == 0) {
+    if (prm.velocity_filter.enabled && s.step % std::max(1, prm.velocity_filter.interval) == 0) {
         velocity_filter<D>(prm, pa, ws.nbrs, ws.filter, pa.u);
         rep.times.velocity_filter = since(t0);
     }

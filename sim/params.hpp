@@ -52,12 +52,11 @@ struct ShiftingParams {
 /// The fourth-order velocity filter (velocity_filter.hpp) against the approximate projection's
 /// grid-scale surface mode: u <- u - coefficient R(R u) after the correction. eps = 0.1: at
 /// 0.05 still water at H/20 grew from 2.8e-13 J/m at 24 s to 1.4e-12 at 40 s, at 0.1 it was
-/// 3.8e-13 at 40 s (bench/README.md, "The velocity filter"). Off in both presets for now: turned
-/// on at 0.05 in every scene, the whole suite passed but for the dam break's golden frames and
-/// the released float's heave over 2-3 s (RigidBody.ReleasedFloatSettlesToItsArchimedesDraft,
-/// bound 2.5 mm): 2.67 mm, and 3.93 mm at 0.1, against 2.02 mm without (its mean draft +0.56%
-/// and +0.18% of Archimedes', against -2.24%). Without the filter, at the tolerance 1e-10 instead
-/// of the scene's 1e-9, that heave spans 3.11 mm too
+/// 3.8e-13 at 40 s (bench/README.md, "The velocity filter"). interval k: eps k every k steps
+/// damps as eps every step, at 1/k of the cost. Off in both presets for now: it delays the
+/// released float's settling by about half a second (its draft's RMS over 2-3 s 1.23-1.69 mm
+/// against 0.56-0.97 without, alike from 3 s; bash bench/float_settling.sh), and it costs
+/// 12-20% of a step at interval 1
 struct VelocityFilterParams {
     bool enabled = false;
     Real coefficient = 0.1;  // eps: the fraction of an odd-even mode taken out each time

@@ -255,12 +255,13 @@ TEST(VelocityFilter, KeepsStillWaterStillEveryFourthStep) {
     EXPECT_LT(u_max, kStillBound);
 }
 
-// interval k: the filter acts on the steps whose count (before the step) is a multiple of k.
-// From one state, the first step (count 0) with interval 3 is that of interval 1 to the bit and
-// not that of no filter; the second (count 1) is that of no filter's second step taken from the
-// filtered state, to the bit
+// interval k: the filter acts on the steps whose count (steps already taken) is a multiple of
+// k. With k = 2, each step is compared, from the same state, with a step of interval 1 and one
+// without the filter: counts 0 and 2 are interval 1's to the bit, count 1 is no filter's, and
+// each differs from the other. Jacobi-PCG keeps no solver state between steps (an AMG
+// hierarchy would be the one run's own), so copying the state is the whole restart
 TEST(VelocityFilter, ActsOnEveryIntervalthStepOnly) {
-    const std::vector<std::string> base = {"d0=0.05", "time.dt=0.002",
+    const std::vector<std::string> base = {"d0=0.05", "time.dt=0.002", "solver.type=jacobi-pcg",
                                            "fluid.0.velocity=[1e-3,-1e-3]"};
     auto run = [&](const std::vector<std::string>& extra) {
         std::vector<std::string> set = base;
@@ -268,17 +269,20 @@ TEST(VelocityFilter, ActsOnEveryIntervalthStepOnly) {
         return test::Run2("still_water.json", set);
     };
     test::Run2 every = run({"method.velocity_filter.enabled=true"});
-    test::Run2 third = run({"method.velocity_filter.enabled=true", "method.velocity_filter.interval=3"});
+    test::Run2 second = run({"method.velocity_filter.enabled=true", "method.velocity_filter.interval=2"});
     test::Run2 none = run({});
-    for (test::Run2* r : {&every, &third, &none}) r->run_to(0.002);
-    EXPECT_EQ(test::state_hash<2>(third.s), test::state_hash<2>(every.s));
-    EXPECT_NE(test::state_hash<2>(third.s), test::state_hash<2>(none.s));
-    // no filter's second step from the filtered state: the same workspace-free restart
-    none.s = third.s;
-    for (test::Run2* r : {&third, &none}) r->run_to(0.004);
-    EXPECT_EQ(test::state_hash<2>(third.s), test::state_hash<2>(none.s));
-    every.run_to(0.004);
-    EXPECT_NE(test::state_hash<2>(third.s), test::state_hash<2>(every.s));
+    for (int count = 0; count < 3; ++count) {
+        every.s = second.s;
+        none.s = second.s;
+        const Real t = 0.002 * (count + 1);
+        for (test::Run2* r : {&every, &second, &none}) r->run_to(t);
+        ASSERT_EQ(second.s.step, count + 1);
+        const std::uint64_t h = test::state_hash<2>(second.s);
+        const test::Run2& same = count % 2 == 0 ? every : none;
+        const test::Run2& other = count % 2 == 0 ? none : every;
+        EXPECT_EQ(h, test::state_hash<2>(same.s)) << "count " << count;
+        EXPECT_NE(h, test::state_hash<2>(other.s)) << "count " << count;
+    }
 }
 
 }  // namespace
