@@ -1,17 +1,20 @@
 #!/usr/bin/env bash
-# The released float's settling (scenes/floating_box.json) to 8 s, with and without the velocity
-# filter (method.velocity_filter, eps = 0.1) and at the scene's solver tolerance 1e-9 and at 1e-10.
+# The released float's settling (scenes/floating_box.json) to 8 s, without the velocity filter
+# (method.velocity_filter), with it at eps = 0.1 every step, and as the stabilised preset has it
+# (eps = 0.4 every 4th step, the scene as it is), each at the scene's solver tolerance 1e-9 and
+# at 1e-10.
 # For each 1 s window of the output times it prints the draft's mean, its span (max - min, the
 # measure of RigidBody.ReleasedFloatSettlesToItsArchimedesDraft over 2-3 s, bound 2.5 mm, which
 # samples every step, so its span is a little larger) and its RMS about the mean, in mm
 # (Archimedes: 50 mm). bench/README.md, "The longer window".
 #   bash bench/float_settling.sh     (after scripts/build.sh; two runs at a time, one thread each:
-#                                     about 5 minutes on 2 cores)
+#                                     about 8 minutes on 2 cores)
 set -uo pipefail
 cd "$(dirname "$0")/.."
 out=output/float_settling
 mkdir -p "$out"
-filter='method.velocity_filter={"enabled":true,"coefficient":0.1}'
+off='method.velocity_filter={"enabled":false}'
+every_step='method.velocity_filter={"enabled":true,"coefficient":0.1,"interval":1}'
 run() {
   local name=$1; shift
   rm -rf "${out:?}/$name"
@@ -20,11 +23,14 @@ run() {
     { echo "$name: isph-render failed:"; tail -5 "$out/$name.log"; return 1; }
 }
 failed=0
-run no_filter & p1=$!
-run filter --set "$filter" & p2=$!
-wait $p1 || failed=1; wait $p2 || failed=1
-run no_filter_tol_1e-10 --set solver.tolerance=1e-10 & p1=$!
-run filter_tol_1e-10 --set solver.tolerance=1e-10 --set "$filter" & p2=$!
+for tol in 1e-9 1e-10; do
+  sfx=""; [ "$tol" = 1e-10 ] && sfx=_tol_1e-10
+  run no_filter$sfx --set solver.tolerance=$tol --set "$off" & p1=$!
+  run filter$sfx --set solver.tolerance=$tol --set "$every_step" & p2=$!
+  wait $p1 || failed=1; wait $p2 || failed=1
+done
+run default --set solver.tolerance=1e-9 & p1=$!
+run default_tol_1e-10 --set solver.tolerance=1e-10 & p2=$!
 wait $p1 || failed=1; wait $p2 || failed=1
 [ "$failed" -eq 0 ] || exit 1
 /usr/bin/python3 - "$out" <<'PY'
@@ -33,7 +39,9 @@ out = sys.argv[1]
 L, depth, B, H, ratio = 3.0, 0.2, 0.2, 0.1, 0.5  # the scene's tank, water and box
 level = (L * depth + ratio * B * H) / L           # the water level the box raises
 print("draft [mm] per window: mean / span / RMS")
-for name in ["no_filter", "filter", "no_filter_tol_1e-10", "filter_tol_1e-10"]:
+# filter: eps 0.1 every step; default: eps 0.4 every 4th step
+for name in ["no_filter", "filter", "default", "no_filter_tol_1e-10", "filter_tol_1e-10",
+             "default_tol_1e-10"]:
     rows = list(csv.DictReader(open(f"{out}/{name}/bodies.csv")))
     # bodies.csv has a row at each output time (every 0.02 s)
     series = [(float(r["time [s]"]), 1e3 * (level - (float(r["y [m]"]) - 0.5 * H))) for r in rows]

@@ -4,6 +4,8 @@
 # of the time step, gravity, the pressure gradient and h/d0, and with the velocity filter
 # (method.velocity_filter, sim/velocity_filter.hpp) that takes it out. Prints the fluid's kinetic
 # energy [J/m] every 2 s and its growth per step over the window where it grows from round-off.
+# The filter is on in the stabilised preset (eps 0.4 every 4th step), so the mode's rows turn it
+# off and the filter's rows set it explicitly.
 #   bash bench/still_water_mode.sh          (after scripts/build.sh; about 3 minutes on 2 cores)
 # A run that fails prints its log's tail, and the script then exits non-zero.
 set -uo pipefail
@@ -42,23 +44,24 @@ print(f"{name:<22} {run['status']:<8} {steps_per_s:5.0f} steps/s  {grow}\n    {s
 PY
 }
 g0=(--set 'physics.g=[0.0,0.0]' --set 'fluid.0.velocity=[1e-6,1e-6]')
-run default_dt 40 24 34
-run dt_0.004 14 6 12 --set time.dt=0.004
-run dt_0.002 12 2 6 --set time.dt=0.002  # to 12 s: the run completes, churning
-run g_over_10_dt_0.004 14 6 12 --set time.dt=0.004 --set 'physics.g=[0.0,-0.981]'
-run g0_perturbed_dt_0.004 10 4 8 --set time.dt=0.004 "${g0[@]}"
-run g0_symmetric_gradient 10 4 8 --set time.dt=0.004 "${g0[@]}" --set method.pressure_gradient=symmetric
-run g0_h_1.2 10 6 10 --set time.dt=0.004 "${g0[@]}" --set physics.h_over_d0=1.2
-run g0_h_1.5 4 0 2 --set time.dt=0.004 "${g0[@]}" --set physics.h_over_d0=1.5
-# the same with the velocity filter (its default eps = 0.1; at 0.05 a slower growth is left)
-filter=(--set 'method.velocity_filter={"enabled":true}')
+off=(--set 'method.velocity_filter={"enabled":false}')
+run default_dt 40 24 34 "${off[@]}"
+run dt_0.004 14 6 12 --set time.dt=0.004 "${off[@]}"
+run dt_0.002 12 2 6 --set time.dt=0.002 "${off[@]}"  # to 12 s: the run completes, churning
+run g_over_10_dt_0.004 14 6 12 --set time.dt=0.004 --set 'physics.g=[0.0,-0.981]' "${off[@]}"
+run g0_perturbed_dt_0.004 10 4 8 --set time.dt=0.004 "${g0[@]}" "${off[@]}"
+run g0_symmetric_gradient 10 4 8 --set time.dt=0.004 "${g0[@]}" --set method.pressure_gradient=symmetric "${off[@]}"
+run g0_h_1.2 10 6 10 --set time.dt=0.004 "${g0[@]}" --set physics.h_over_d0=1.2 "${off[@]}"
+run g0_h_1.5 4 0 2 --set time.dt=0.004 "${g0[@]}" --set physics.h_over_d0=1.5 "${off[@]}"
+# the same with the velocity filter at eps = 0.1 every step (at 0.05 a slower growth is left)
+filter=(--set 'method.velocity_filter={"enabled":true,"coefficient":0.1,"interval":1}')
 run default_dt_filter 40 24 34 "${filter[@]}"
-run default_dt_filter_0.05 40 24 34 --set 'method.velocity_filter={"enabled":true,"coefficient":0.05}'
+run default_dt_filter_0.05 40 24 34 --set 'method.velocity_filter={"enabled":true,"coefficient":0.05,"interval":1}'
 run dt_0.002_filter 8 2 6 --set time.dt=0.002 "${filter[@]}"
 run g0_perturbed_filter 10 4 8 --set time.dt=0.004 "${g0[@]}" "${filter[@]}"
-# every 4th step at eps = 0.4 (method.velocity_filter.interval): the same damping a step on
-# average, at a quarter of the cost
-every4=(--set 'method.velocity_filter={"enabled":true,"coefficient":0.4,"interval":4}')
+# every 4th step at eps = 0.4, the stabilised default (the scene as it is): the same damping a
+# step on average, at a quarter of the cost
+every4=()
 run default_dt_filter_every_4 40 24 34 "${every4[@]}"
 run dt_0.002_filter_every_4 8 2 6 --set time.dt=0.002 "${every4[@]}"
 exit "$failed"

@@ -50,17 +50,19 @@ struct ShiftingParams {
 };
 
 /// The fourth-order velocity filter (velocity_filter.hpp) against the approximate projection's
-/// grid-scale surface mode: u <- u - coefficient R(R u) after the correction. eps = 0.1: at
-/// 0.05 still water at H/20 grew from 2.8e-13 J/m at 24 s to 1.4e-12 at 40 s, at 0.1 it was
-/// 3.8e-13 at 40 s (bench/README.md, "The velocity filter"). interval k: eps k every k steps
-/// damps as eps every step, at 1/k of the cost. Off in both presets for now: it delays the
-/// released float's settling by about half a second (its draft's RMS over 2-3 s 1.23-1.69 mm
-/// against 0.56-0.97 without, alike from 3 s; bash bench/float_settling.sh), and it costs
-/// 12-20% of a step at interval 1
+/// grid-scale surface mode: u <- u - coefficient R(R u) after the correction, on every
+/// interval-th step. eps k every k steps damps as eps every step, at 1/k of the cost: eps 0.1
+/// every step kept still water at H/20 at 3.8e-13 J/m to 40 s, 0.4 every 4th at 5.3e-13 (at
+/// 0.05 every step it grew, to 1.4e-12). On in the stabilised preset in 2D, as 0.4 every 4th
+/// step: there it leaves the released float's settling as quiet as without (its draft's RMS
+/// over 2-3 s 0.63 and 0.85 mm at 1e-9 and 1e-10, against 0.56 and 0.97 without, and 0.18-0.53
+/// from 4 s against 0.22-0.99), where 0.1 every step delayed it by half a second (1.23 and
+/// 1.69 mm; bash bench/float_settling.sh), and it costs about 4% of a step. Off in 3D, whose
+/// still-water mode at the tank's vertical edges it does not touch (bench/README.md)
 struct VelocityFilterParams {
     bool enabled = false;
-    Real coefficient = 0.1;  // eps: the fraction of an odd-even mode taken out each time
-    int interval = 1;        // applied on every interval-th step (s.step % interval == 0)
+    Real coefficient = 0.4;  // eps: the fraction of an odd-even mode taken out each time
+    int interval = 4;        // applied on every interval-th step (s.step % interval == 0)
 };
 
 /// Particle collisions (particle_collision.hpp): pairs closer than distance d0 that approach.

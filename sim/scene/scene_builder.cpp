@@ -22,7 +22,8 @@ ResolvedMethod resolve_method(const MethodSpec& m, int dimension) {
     r.shifting = ShiftingParams{!paper, 2.0, 0.2};
     r.collision = CollisionParams{};  // distance 0.7 d0, restitution 0.2 (params.hpp)
     r.collision.enabled = !paper;
-    r.velocity_filter = VelocityFilterParams{};  // off in both presets (eps 0.1 when on): params.hpp
+    r.velocity_filter = VelocityFilterParams{};  // eps 0.4 every 4th step: params.hpp
+    r.velocity_filter.enabled = !paper && dimension == 2;
     r.hydrostatic_bodies = !paper;
     r.clamp_negative_pressure = false;  // a scene's choice (see params.hpp)
     r.surface_pressure = SurfacePressure::Zero;  // not yet the stabilised default: see params.hpp

@@ -90,8 +90,8 @@ struct CollisionSpec {
 
 struct VelocityFilterSpec {
     bool enabled = true;
-    double coefficient = 0.1;  // eps in u <- u - eps R(R u)
-    int interval = 1;          // every interval-th step
+    double coefficient = 0.4;  // eps in u <- u - eps R(R u)
+    int interval = 4;          // every interval-th step
 };
 
 struct MethodSpec {

@@ -39,8 +39,9 @@ TEST(WaveGauges, CrestOfAParabolaIsItsVertex) {
 }
 
 // H/d = 0.3 in a 5 m tank at d0 = 0.02 m (15 particles over the depth, 3750 fluid particles):
-// crest at 3 m within the 5% of H (asked at d0 = 0.01 m; measured here 2.5% low) and
-// celerity from 1 to 3 m within 3% of sqrt(g (d + H)) (measured -1.7%). Also: the crest reaches
+// crest at 3 m within the 5% of H (asked at d0 = 0.01 m; measured here 2.1% low, 2.5%
+// without the velocity filter) and celerity from 1 to 3 m within 3% of sqrt(g (d + H)) (measured
+// -2.1%, -1.7% without). Also: the crest reaches
 // each gauge later than the one before, and gauges.csv has a row a step.
 TEST(WaveGauges, CoarseSolitaryWaveHasItsHeightAndCelerity) {
     const auto dir = testing::fresh_dir("wave_gauges_coarse");

@@ -225,13 +225,17 @@ struct Clearances {
 // still water (scenes/floating_box.json: a 3 m tank, d0 = 0.01 m) sinks, heaves and settles to
 // its Archimedes draft, half its height, below the level its displaced water raises. The sponge
 // layers take out the waves it radiates; half-spacing surface pressure puts P = 0 on the water's
-// edge. Measured: mean draft over 2-3 s 48.9 mm (-2.2%), spread 2.0 mm (1.1 mm before the pair
-// list dropped |r| and dW/dr, which changed only round-off: the heave is that sensitive; stepping
-// straight to 3 s, without the output landings: 49.95 mm and 2.3 mm; at the PPE tolerance 1e-6
-// the spread is 2.9 mm, so the scene keeps 1e-9). Each part is needed: with P = 0 at
-// the surface particles (surface_pressure "zero") 53.6 mm (+7.3%), spread 4.2 mm; without the
-// sponges the reflected waves keep it bobbing, 36.7-63.6 mm. No fluid crosses the body's
-// outer layer and the body keeps clear of the walls, after every step.
+// edge. Measured, with the stabilised preset's velocity filter (eps 0.4 every 4th step): mean
+// draft over 2-3 s 50.19 mm (+0.38%), spread 2.0 mm. Without the filter 48.9 mm (-2.2%), spread
+// 2.0 mm (1.1 mm before the pair list dropped |r| and dW/dr, which changed only round-off: the
+// heave is that sensitive; stepping straight to 3 s, without the output landings: 49.95 mm and
+// 2.3 mm; at the PPE tolerance 1e-6 the spread is 2.9 mm, so the scene keeps 1e-9). The float
+// never comes quite to rest: from 3 s to 8 s its draft spans 0.9-1.8 mm in each second with the
+// filter and 0.9-3.1 mm without (bash bench/float_settling.sh), so 2.5 mm over 2-3 s is near
+// that floor. Each part is needed (measured without the filter): with P = 0 at the surface
+// particles (surface_pressure "zero") 53.6 mm (+7.3%), spread 4.2 mm; without the sponges the
+// reflected waves keep it bobbing, 36.7-63.6 mm. No fluid crosses the body's outer layer and
+// the body keeps clear of the walls, after every step.
 TEST(RigidBody, ReleasedFloatSettlesToItsArchimedesDraft) {
     BodyRun r(load_scene(std::string(ISPH_SOURCE_DIR) + "/scenes/floating_box.json"));
     const Real L = 3.0, depth = 0.2, B = 0.2, H = 0.1, ratio = 0.5;

@@ -105,7 +105,7 @@ TEST(SceneLoader, FullSceneReadsEverySection) {
                  "shifting": {"enabled": false, "coefficient": 1.5, "max_fraction": 0.1},
                  "collision": {"enabled": true, "distance": 0.5, "restitution": 0.4},
                  "surface_pressure": "half_spacing",
-                 "velocity_filter": {"enabled": false, "coefficient": 0.3, "interval": 4}},
+                 "velocity_filter": {"enabled": false, "coefficient": 0.3, "interval": 3}},
       "sponge_layers": [{"start": 0.8, "end": 1.0, "rate": 12.5}],
       "time": {"end": 2, "output_interval": 0.1, "cfl": 0.25, "dt_max": 1e-3},
       "solver": {"type": "jacobi-pcg", "tolerance": 1e-8, "max_iterations": 500},
@@ -145,9 +145,9 @@ TEST(SceneLoader, FullSceneReadsEverySection) {
     EXPECT_DOUBLE_EQ(s.method.collision->restitution, 0.4);
     EXPECT_EQ(s.method.surface_pressure, "half_spacing");
     ASSERT_TRUE(s.method.velocity_filter.has_value());
-    EXPECT_FALSE(s.method.velocity_filter->enabled);  // not the defaults (true, 0.1)
+    EXPECT_FALSE(s.method.velocity_filter->enabled);  // not the defaults (true, 0.4, 4)
     EXPECT_DOUBLE_EQ(s.method.velocity_filter->coefficient, 0.3);
-    EXPECT_EQ(s.method.velocity_filter->interval, 4);  // not the default 1
+    EXPECT_EQ(s.method.velocity_filter->interval, 3);  // not the default 4
     ASSERT_EQ(s.sponge_layers.size(), 1u);
     EXPECT_DOUBLE_EQ(s.sponge_layers[0].start, 0.8);
     EXPECT_DOUBLE_EQ(s.sponge_layers[0].end, 1.0);

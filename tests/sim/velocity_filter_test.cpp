@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "run_scene.hpp"
+#include "scene/scene_builder.hpp"
 
 namespace isph {
 namespace {
@@ -31,7 +32,7 @@ struct Block {
         prm.d0 = 0.01;
         prm.kernel = QuinticKernel<2>{1.3 * prm.d0};
         prm.volume = prm.d0 * prm.d0;
-        prm.velocity_filter = VelocityFilterParams{true, 0.1};
+        prm.velocity_filter = VelocityFilterParams{true, 0.1, 1};
         const Real m = 1000 * prm.volume;
         for (int a = 0; a < nx; ++a)
             for (int b = -3; b < ny; ++b) {
@@ -106,7 +107,7 @@ TEST(VelocityFilter, LeavesALinearFieldAloneIn3DAndDampsItsCheckerboard) {
     prm.d0 = 0.01;
     prm.kernel = QuinticKernel<3>{1.3 * prm.d0};
     prm.volume = std::pow(prm.d0, 3);
-    prm.velocity_filter = VelocityFilterParams{true, 0.1};
+    prm.velocity_filter = VelocityFilterParams{true, 0.1, 1};
     Particles<3> pa;
     const Real m = 1000 * prm.volume;
     auto field = [](const Vec<3>& x) {
@@ -223,9 +224,10 @@ TEST(VelocityFilter, OneAndTwoThreadsGiveTheSameBits) {
 
 // scenes/still_water.json at H/20 with 2 ms steps: without the filter the surface mode grows
 // by 1.2% of its energy a step (bench/still_water_mode.sh), and max |u| passed 4e-5 m/s at 5 s
-// and 9.7e-4 at 6 s (1.9 m/s at 8 s); with it, 2.1e-8 m/s to 6 s
+// and 9.7e-4 at 6 s (1.9 m/s at 8 s); with it, 2.1e-8 m/s to 6 s (eps 0.1 every step) and
+// 2.5e-8 (the stabilised default, eps 0.4 every 4th step)
 double still_water_u_max(const std::vector<std::string>& filter) {
-    std::vector<std::string> set = {"d0=0.05", "time.dt=0.002", "method.velocity_filter.enabled=true"};
+    std::vector<std::string> set = {"d0=0.05", "time.dt=0.002"};
     set.insert(set.end(), filter.begin(), filter.end());
     test::Run2 r("still_water.json", set);
     double u_max = 0;
@@ -241,18 +243,47 @@ double still_water_u_max(const std::vector<std::string>& filter) {
 const double kStillBound = 1e-5 * std::sqrt(9.81 * 1.0);
 
 TEST(VelocityFilter, KeepsStillWaterStillAtSmallTimeSteps) {
-    const double u_max = still_water_u_max({});
-    std::printf("[ measure ] still water H/20, dt 2 ms, to 6 s with the filter: max |u| %.2e m/s\n", u_max);
+    const double u_max = still_water_u_max({"method.velocity_filter.coefficient=0.1",
+                                            "method.velocity_filter.interval=1"});
+    std::printf("[ measure ] still water H/20, dt 2 ms, to 6 s, eps 0.1 every step: max |u| %.2e m/s\n",
+                u_max);
     EXPECT_LT(u_max, kStillBound);
 }
 
-// the mode grows by a fixed factor a step, so eps = 0.4 every 4th step takes out what 0.1
-// every step does, at a quarter of the cost
-TEST(VelocityFilter, KeepsStillWaterStillEveryFourthStep) {
-    const double u_max = still_water_u_max({"method.velocity_filter.coefficient=0.4",
-                                            "method.velocity_filter.interval=4"});
-    std::printf("[ measure ] the same, eps 0.4 every 4th step: max |u| %.2e m/s\n", u_max);
+// the stabilised preset's own filter, eps 0.4 every 4th step: the mode grows by a fixed factor
+// a step, so it takes out what 0.1 every step does, at a quarter of the cost
+TEST(VelocityFilter, KeepsStillWaterStillByDefault) {
+    const double u_max = still_water_u_max({});
+    std::printf("[ measure ] the same, the default (eps 0.4 every 4th step): max |u| %.2e m/s\n", u_max);
     EXPECT_LT(u_max, kStillBound);
+}
+
+// why the filter is on: without it the same run leaves the bound
+TEST(VelocityFilter, KeepsStillWaterStillOnlyWhenOn) {
+    const double u_max = still_water_u_max({"method.velocity_filter.enabled=false"});
+    std::printf("[ measure ] the same without the filter: max |u| %.2e m/s\n", u_max);
+    EXPECT_GT(u_max, kStillBound);
+}
+
+// the presets: the stabilised one filters in 2D, eps 0.4 every 4th step; not in 3D, whose
+// still-water mode is another; the paper runs as written. A given object overrides them.
+TEST(VelocityFilter, StabilisedPresetFiltersIn2DOnly) {
+    MethodSpec m;
+    const VelocityFilterParams two = resolve_method(m, 2).velocity_filter;
+    EXPECT_TRUE(two.enabled);
+    EXPECT_DOUBLE_EQ(two.coefficient, 0.4);
+    EXPECT_EQ(two.interval, 4);
+    EXPECT_FALSE(resolve_method(m, 3).velocity_filter.enabled);
+    m.preset = "paper";
+    EXPECT_FALSE(resolve_method(m, 2).velocity_filter.enabled);
+    m.velocity_filter = VelocityFilterSpec{};  // "velocity_filter": {} turns it on, as in 2D
+    const VelocityFilterParams given = resolve_method(m, 3).velocity_filter;
+    EXPECT_TRUE(given.enabled);
+    EXPECT_DOUBLE_EQ(given.coefficient, two.coefficient);
+    EXPECT_EQ(given.interval, two.interval);
+    m.preset = "stabilised";
+    m.velocity_filter->enabled = false;
+    EXPECT_FALSE(resolve_method(m, 2).velocity_filter.enabled);
 }
 
 // interval k: the filter acts on the steps whose count (steps already taken) is a multiple of
@@ -268,9 +299,9 @@ TEST(VelocityFilter, ActsOnEveryIntervalthStepOnly) {
         set.insert(set.end(), extra.begin(), extra.end());
         return test::Run2("still_water.json", set);
     };
-    test::Run2 every = run({"method.velocity_filter.enabled=true"});
-    test::Run2 second = run({"method.velocity_filter.enabled=true", "method.velocity_filter.interval=2"});
-    test::Run2 none = run({});
+    test::Run2 every = run({"method.velocity_filter.interval=1"});
+    test::Run2 second = run({"method.velocity_filter.interval=2"});
+    test::Run2 none = run({"method.velocity_filter.enabled=false"});
     for (int count = 0; count < 3; ++count) {
         every.s = second.s;
         none.s = second.s;
