@@ -18,7 +18,9 @@
 
 namespace isph {
 
-inline constexpr std::uint32_t kCheckpointVersion = 2;  // 2: the wave gauges
+// 2: the wave gauges; 3: the stabilised preset filters the velocity in 2D, so a version-2 run's
+// scene would resume under another method than it was written with
+inline constexpr std::uint32_t kCheckpointVersion = 3;
 
 /// Writes the file. Throws render::OutputError naming `path`.
 void write_checkpoint_file(const std::string& path, int dimension, std::string_view payload);

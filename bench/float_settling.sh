@@ -6,7 +6,8 @@
 # For each 1 s window of the output times it prints the draft's mean, its span (max - min, the
 # measure of RigidBody.ReleasedFloatSettlesToItsArchimedesDraft over 2-3 s, bound 2.5 mm, which
 # samples every step, so its span is a little larger) and its RMS about the mean, in mm
-# (Archimedes: 50 mm). bench/README.md, "The longer window".
+# (Archimedes: 50 mm). Rows: no_filter, filter (eps 0.1 every step), default (the preset's eps
+# 0.4 every 4th step). bench/README.md, "The longer window" and "The filter on by default".
 #   bash bench/float_settling.sh     (after scripts/build.sh; two runs at a time, one thread each:
 #                                     about 8 minutes on 2 cores)
 set -uo pipefail

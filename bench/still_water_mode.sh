@@ -59,9 +59,9 @@ run default_dt_filter 40 24 34 "${filter[@]}"
 run default_dt_filter_0.05 40 24 34 --set 'method.velocity_filter={"enabled":true,"coefficient":0.05,"interval":1}'
 run dt_0.002_filter 8 2 6 --set time.dt=0.002 "${filter[@]}"
 run g0_perturbed_filter 10 4 8 --set time.dt=0.004 "${g0[@]}" "${filter[@]}"
-# every 4th step at eps = 0.4, the stabilised default (the scene as it is): the same damping a
-# step on average, at a quarter of the cost
-every4=()
+# every 4th step at eps = 0.4, the stabilised default: the same damping a step on average, at a
+# quarter of the cost
+every4=(--set 'method.velocity_filter={"enabled":true,"coefficient":0.4,"interval":4}')
 run default_dt_filter_every_4 40 24 34 "${every4[@]}"
 run dt_0.002_filter_every_4 8 2 6 --set time.dt=0.002 "${every4[@]}"
 exit "$failed"

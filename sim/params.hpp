@@ -32,7 +32,7 @@ enum class FreeSurfaceCriterion { DivR, Density };
 // the pressure there, (d0/2) |grad P| with grad P lagged, where it points into the fluid
 // (free_surface.hpp surface_pressure()); P = 0 then falls on the fluid's edge. Measured: with P = 0 at the particles every pressure in
 // still water is rho g d0/2 low (L2 1.25% at H/40, 9e-12 with HalfSpacing) and a released float
-// settles 7% too deep (1.8% shallow with HalfSpacing). Zero in both presets for now: made the
+// settles 7% too deep (1.8% shallow with HalfSpacing; both without the velocity filter). Zero in both presets for now: made the
 // stabilised default, the coarse solitary wave ran 4.3% slow (1.7% with Zero; bound 3%), the
 // hydrostatic-body drop failed at 0.28 s and the heavy box rested tilted by 1.3e-3 rad (bound
 // 1e-3).
@@ -60,7 +60,7 @@ struct ShiftingParams {
 /// 1.69 mm; bash bench/float_settling.sh), and it costs about 4% of a step. Off in 3D, whose
 /// still-water mode at the tank's vertical edges it does not touch (bench/README.md)
 struct VelocityFilterParams {
-    bool enabled = false;
+    bool enabled = false;    // the preset decides (scene_builder.cpp, resolve_method)
     Real coefficient = 0.4;  // eps: the fraction of an odd-even mode taken out each time
     int interval = 4;        // applied on every interval-th step (s.step % interval == 0)
 };

@@ -222,6 +222,21 @@ TEST(SceneLoader, FreeSurfaceThresholdDefaultsDependOnCriterion) {
     EXPECT_DOUBLE_EQ(paper.method.free_surface->threshold, 0.9);
 }
 
+// a partial velocity_filter object takes the rest from the key defaults (eps 0.4 every 4th
+// step), not from the preset (docs/scenes.md, method.velocity_filter); the object turns it on
+TEST(SceneLoader, VelocityFilterKeysDefaultToEveryFourthStep) {
+    const SceneSpec eps = parse_scene_text(
+        patched(R"({"method": {"velocity_filter": {"coefficient": 0.1}}})"), "a");
+    ASSERT_TRUE(eps.method.velocity_filter.has_value());
+    EXPECT_TRUE(eps.method.velocity_filter->enabled);
+    EXPECT_DOUBLE_EQ(eps.method.velocity_filter->coefficient, 0.1);
+    EXPECT_EQ(eps.method.velocity_filter->interval, 4);
+    const SceneSpec empty = parse_scene_text(patched(R"({"method": {"velocity_filter": {}}})"), "a");
+    EXPECT_TRUE(empty.method.velocity_filter->enabled);
+    EXPECT_DOUBLE_EQ(empty.method.velocity_filter->coefficient, 0.4);
+    EXPECT_EQ(empty.method.velocity_filter->interval, 4);
+}
+
 TEST(SceneLoader, OverridesAreAppliedBeforeValidation) {
     const SceneSpec s = parse_scene_text(kMinimal2d, "minimal.json",
                                          {"time.end=2.5",             // number

@@ -223,9 +223,9 @@ TEST(VelocityFilter, OneAndTwoThreadsGiveTheSameBits) {
 }
 
 // scenes/still_water.json at H/20 with 2 ms steps: without the filter the surface mode grows
-// by 1.2% of its energy a step (bench/still_water_mode.sh), and max |u| passed 4e-5 m/s at 5 s
-// and 9.7e-4 at 6 s (1.9 m/s at 8 s); with it, 2.1e-8 m/s to 6 s (eps 0.1 every step) and
-// 2.5e-8 (the stabilised default, eps 0.4 every 4th step)
+// by 1.2% of its energy a step (bench/still_water_mode.sh), and max |u| to 6 s (sampled each
+// second) is 3.5e-2 m/s; with it, 2.1e-8 m/s (eps 0.1 every step) and 2.5e-8 (the stabilised
+// default, eps 0.4 every 4th step)
 double still_water_u_max(const std::vector<std::string>& filter) {
     std::vector<std::string> set = {"d0=0.05", "time.dt=0.002"};
     set.insert(set.end(), filter.begin(), filter.end());
@@ -239,7 +239,7 @@ double still_water_u_max(const std::vector<std::string>& filter) {
     return u_max;
 }
 // the core issue's still-water bound is 1e-3 sqrt(g H); this one, 1e-5 sqrt(g H) = 3.1e-5 m/s,
-// the mode passes between 4 and 5 s without the filter
+// which the mode passes by 6 s without the filter (KeepsStillWaterStillOnlyWhenOn)
 const double kStillBound = 1e-5 * std::sqrt(9.81 * 1.0);
 
 TEST(VelocityFilter, KeepsStillWaterStillAtSmallTimeSteps) {
@@ -258,7 +258,9 @@ TEST(VelocityFilter, KeepsStillWaterStillByDefault) {
     EXPECT_LT(u_max, kStillBound);
 }
 
-// why the filter is on: without it the same run leaves the bound
+// why the filter is on: without it the same run leaves the bound. This asserts the defect the
+// filter is for: an operator pair that removed the mode itself would make it fail, and then
+// this test should go, with the filter's default
 TEST(VelocityFilter, KeepsStillWaterStillOnlyWhenOn) {
     const double u_max = still_water_u_max({"method.velocity_filter.enabled=false"});
     std::printf("[ measure ] the same without the filter: max |u| %.2e m/s\n", u_max);
