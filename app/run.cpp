@@ -571,7 +571,7 @@ class Driver {
                                                     static_cast<int>(prm_.bodies.size()));
             const render::Frame frame =
                 render::build_frame<D>(settings_, state_, *range_, body_outlines(), density,
-                                       moving_wall_outlines(), prm_.bodies);
+                                       moving_wall_boxes(), prm_.bodies);
             const render::Image image = renderer_->draw(frame);
             // once the colour range is fixed (its tick labels set the colour bar's width)
             if (!plot_area_ || !range_->fallback) plot_area_ = renderer_->layout(frame).plot_area;
@@ -629,16 +629,19 @@ class Driver {
         return false;
     }
 
-    // each moving wall's box where its trajectory has taken it (2D wall geometry only)
-    render::BodyOutlines moving_wall_outlines() const {
-        render::BodyOutlines out;
-        if (D != 2 || spec_.render.walls != "geometry") return out;
+    // each moving wall's box where its trajectory has taken it (wall geometry only)
+    render::WallBoxes moving_wall_boxes() const {
+        render::WallBoxes out;
+        if (spec_.render.walls != "geometry") return out;
         for (const MovingWall<D>& w : prm_.moving_walls) {
             const Vec<D> shift = w.trajectory.displacement(state_.time) * w.direction;
             const BoxSpec& b = spec_.walls[static_cast<std::size_t>(w.wall_id)].box;
-            const float x0 = static_cast<float>(b.min[0] + shift[0]), x1 = static_cast<float>(b.max[0] + shift[0]);
-            const float y0 = static_cast<float>(b.min[1] + shift[1]), y1 = static_cast<float>(b.max[1] + shift[1]);
-            out.push_back({{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}});
+            render::WallBox box;
+            for (int k = 0; k < D; ++k) {
+                box.lo[k] = static_cast<float>(b.min[k] + shift[k]);
+                box.hi[k] = static_cast<float>(b.max[k] + shift[k]);
+            }
+            out.push_back(box);
         }
         return out;
     }

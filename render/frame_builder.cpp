@@ -48,6 +48,9 @@ std::vector<Segment3> box_edges(const Vec3f& lo, const Vec3f& hi, Rgba color) {
 
 namespace {
 
+// 3D edge lines as heavy at 1080p as at 480p, relative to the picture
+float edge_width(int height) { return std::max(1.5f, 0.0025f * static_cast<float>(height)); }
+
 Vec3f to_vec3f(const Vec3d& v) {
     return {static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2])};
 }
@@ -90,7 +93,7 @@ void settings_3d(const SceneSpec& spec, FrameSettings& f) {
     f.wall_geometry = rs.walls == "geometry" && !spec.walls.empty();
     if (!f.wall_geometry) return;
     for (const WallSpec& w : spec.walls) {
-        if (w.motion != "fixed") continue;  // a moving wall in 3D is not drawn
+        if (w.motion != "fixed") continue;  // a moving wall is drawn where it is (build_frame)
         const Vec3f lo = to_vec3f(w.box.min), hi = to_vec3f(w.box.max);
         if (w.type == "slope") {
             // the wedge under the slope's line: a triangle at each end in z, joined
@@ -112,8 +115,7 @@ void settings_3d(const SceneSpec& spec, FrameSettings& f) {
             for (const Segment3& e : box_edges(lo, hi, kEdgeColor)) f.wall_edges.push_back(e);
         }
     }
-    // lines as heavy at 1080p as at 480p, relative to the picture
-    const float width = std::max(1.5f, 0.0025f * static_cast<float>(f.height));
+    const float width = edge_width(f.height);
     for (Segment3& e : f.wall_edges) e.width_px = width;
 }
 
@@ -261,7 +263,7 @@ Frame frame_header(const FrameSettings& settings, double time, const PressureRan
 
 Frame build_frame_2d(const FrameSettings& settings, const SimState<2>& s,
                      const PressureRange& range, const BodyOutlines& bodies,
-                     std::span<const Real> density, const BodyOutlines& moving_walls) {
+                     std::span<const Real> density, const WallBoxes& moving_walls) {
     constexpr int D = 2;
     const Particles<D>& pa = s.particles;
     Frame f = frame_header(settings, s.time, range);
@@ -309,7 +311,8 @@ Frame build_frame_2d(const FrameSettings& settings, const SimState<2>& s,
             f.outlines.push_back(std::move(pl));
         };
         for (const auto& p : settings.wall_polygons) wall_polygon(p);
-        for (const auto& p : moving_walls) wall_polygon(p);
+        for (const WallBox& b : moving_walls)
+            wall_polygon({{b.lo[0], b.lo[1]}, {b.hi[0], b.lo[1]}, {b.hi[0], b.hi[1]}, {b.lo[0], b.hi[1]}});
     }
     if (D == 2 && settings.surface_line) {
         std::vector<Point2> xy;
@@ -344,13 +347,21 @@ Frame build_frame_2d(const FrameSettings& settings, const SimState<2>& s,
 
 Frame build_frame_3d(const FrameSettings& settings, const SimState<3>& s,
                      const PressureRange& range, std::span<const Real> density,
-                     std::span<const BodyModel<3>> models) {
+                     const WallBoxes& moving_walls, std::span<const BodyModel<3>> models) {
     const Particles<3>& pa = s.particles;
     Frame f = frame_header(settings, s.time, range);
     f.is_3d = true;
     f.camera = settings.camera;
     f.clip = settings.clip;
     f.segments = settings.wall_edges;
+    if (settings.wall_geometry) {
+        const float width = edge_width(settings.height);
+        for (const WallBox& b : moving_walls)
+            for (Segment3 e : box_edges(b.lo, b.hi, kEdgeColor)) {
+                e.width_px = width;
+                f.segments.push_back(e);
+            }
+    }
     const bool by_body = settings.color_by == ColorBy::Body;
     const double span = range.vmax - range.vmin;
     auto mapped = [&](double v) {
@@ -388,9 +399,9 @@ Frame build_frame_3d(const FrameSettings& settings, const SimState<3>& s,
 template <int D>
 Frame build_frame(const FrameSettings& settings, const SimState<D>& s, const PressureRange& range,
                   const BodyOutlines& bodies, std::span<const Real> density,
-                  const BodyOutlines& moving_walls, std::span<const BodyModel<D>> body_models) {
+                  const WallBoxes& moving_walls, std::span<const BodyModel<D>> body_models) {
     if constexpr (D == 3) {
-        return build_frame_3d(settings, s, range, density, body_models);
+        return build_frame_3d(settings, s, range, density, moving_walls, body_models);
     } else {
         return build_frame_2d(settings, s, range, bodies, density, moving_walls);
     }
@@ -399,10 +410,10 @@ Frame build_frame(const FrameSettings& settings, const SimState<D>& s, const Pre
 template PressureRange auto_pressure_range<2>(const Particles<2>&);
 template PressureRange auto_pressure_range<3>(const Particles<3>&);
 template Frame build_frame<2>(const FrameSettings&, const SimState<2>&, const PressureRange&,
-                              const BodyOutlines&, std::span<const Real>, const BodyOutlines&,
+                              const BodyOutlines&, std::span<const Real>, const WallBoxes&,
                               std::span<const BodyModel<2>>);
 template Frame build_frame<3>(const FrameSettings&, const SimState<3>&, const PressureRange&,
-                              const BodyOutlines&, std::span<const Real>, const BodyOutlines&,
+                              const BodyOutlines&, std::span<const Real>, const WallBoxes&,
                               std::span<const BodyModel<3>>);
 template double color_value<2>(ColorBy, const Particles<2>&, Index, std::span<const Real>);
 template double color_value<3>(ColorBy, const Particles<3>&, Index, std::span<const Real>);

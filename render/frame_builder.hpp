@@ -101,6 +101,13 @@ std::string time_label(double t);
 /// pose, see sim/rigid_body.hpp body_corners()).
 using BodyOutlines = std::vector<std::vector<std::array<float, 2>>>;
 
+/// Axis-aligned boxes in world coordinates [m] (lo, hi; z unused in 2D): the moving walls where
+/// their trajectories have taken them.
+struct WallBox {
+    Vec3f lo{}, hi{};
+};
+using WallBoxes = std::vector<WallBox>;
+
 /// The draw list of one output: wall particles as grey discs, then solid particles, then fluid
 /// particles as discs coloured by pressure (clamped to `range`), a colour bar "p [Pa]" over
 /// `range`, the scene name as title and the time label.
@@ -114,12 +121,13 @@ using BodyOutlines = std::vector<std::vector<std::array<float, 2>>>;
 /// as settings.wall_edges (wall particles are not drawn; with render.walls "particles" they are
 /// grey spheres); each body of `body_models` (with its pose in s.bodies) a shaded mesh
 /// (body_mesh(), kBodyFill or its id's colour), its particles not drawn (without body_models:
-/// grey spheres); settings.clip as the frame's clip plane. `bodies` and `moving_walls` are not
-/// used in 3D, `body_models` not in 2D.
+/// grey spheres); settings.clip as the frame's clip plane. `moving_walls` (with render.walls
+/// "geometry"): in 2D filled grey rectangles like the fixed walls, in 3D their 12 edges like the
+/// tank's. `bodies` is not used in 3D, `body_models` not in 2D.
 template <int D>
 Frame build_frame(const FrameSettings& settings, const SimState<D>& s, const PressureRange& range,
                   const BodyOutlines& bodies = {}, std::span<const Real> density = {},
-                  const BodyOutlines& moving_walls = {},
+                  const WallBoxes& moving_walls = {},
                   std::span<const BodyModel<D>> body_models = {});
 
 inline constexpr Rgba kWallColor{150, 150, 150, 255};

@@ -73,11 +73,12 @@ TEST(FrameSettings, SlopeIsAPolygonAndAMovingWallIsNotFixed) {
     EXPECT_FLOAT_EQ(f.wall_polygons[0][0][0], 0.6f);
     EXPECT_FLOAT_EQ(f.wall_polygons[0][1][0], 1.0f);
     EXPECT_NEAR(f.wall_polygons[0][1][1], 0.4f, 1e-6);  // 45 degrees over 0.4 m
-    const Frame fr = build_frame<2>(f, state(), PressureRange{0.0, 1000.0}, {}, {},
-                                    {{{0.1f, 0.0f}, {0.2f, 0.0f}, {0.2f, 0.5f}, {0.1f, 0.5f}}});
+    const WallBoxes moved = {WallBox{{0.1f, 0.0f, 0.0f}, {0.2f, 0.5f, 0.0f}}};
+    const Frame fr = build_frame<2>(f, state(), PressureRange{0.0, 1000.0}, {}, {}, moved);
     ASSERT_EQ(fr.outlines.size(), 2u);  // the slope, the paddle
     EXPECT_TRUE(same(fr.outlines[1].fill, kWallColor));
-    EXPECT_FLOAT_EQ(fr.outlines[1].points[0][0], 0.1f);
+    const std::vector<std::array<float, 2>> corners = {{0.1f, 0.0f}, {0.2f, 0.0f}, {0.2f, 0.5f}, {0.1f, 0.5f}};
+    EXPECT_EQ(fr.outlines[1].points, corners);
 }
 
 // a sponge layer is a light band from where its damping begins to the view's edge, under the
@@ -203,6 +204,33 @@ TEST(BuildFrame3d, FluidSpheresTankEdgesAndBodyMeshesNoWallParticles) {
     EXPECT_DOUBLE_EQ(f.colorbar.vmax, 1000.0);
     // without the models the body's particles are drawn as spheres
     EXPECT_EQ(build_frame<3>(fs, state_3d(), PressureRange{}).spheres.size(), 3u);
+}
+
+// a moving wall (a 3D paddle) is drawn where it is, as the 12 edges of its box, like the tank's
+TEST(BuildFrame3d, MovingWallIsDrawnAtItsPlaceAsItsEdges) {
+    const FrameSettings fs = frame_settings(scene_3d());
+    const WallBoxes moved = {WallBox{{0.05f, 0.0f, 0.0f}, {0.08f, 0.3f, 0.4f}}};
+    const Frame f = build_frame<3>(fs, state_3d(), PressureRange{0.0, 1000.0}, {}, {}, moved);
+    ASSERT_EQ(f.segments.size(), fs.wall_edges.size() + 12);
+    float x_lo = 1e9f, x_hi = -1e9f, z_hi = -1e9f;
+    for (std::size_t k = fs.wall_edges.size(); k < f.segments.size(); ++k) {
+        const Segment3& e = f.segments[k];
+        EXPECT_EQ(e.color, kEdgeColor);
+        EXPECT_FLOAT_EQ(e.width_px, fs.wall_edges[0].width_px);
+        for (const Vec3f& p : {e.a, e.b}) {
+            x_lo = std::min(x_lo, p[0]);
+            x_hi = std::max(x_hi, p[0]);
+            z_hi = std::max(z_hi, p[2]);
+        }
+    }
+    EXPECT_FLOAT_EQ(x_lo, 0.05f);
+    EXPECT_FLOAT_EQ(x_hi, 0.08f);
+    EXPECT_FLOAT_EQ(z_hi, 0.4f);
+    // with render.walls "particles" the wall particles stand for it
+    SceneSpec sc = scene_3d();
+    sc.render.walls = "particles";
+    EXPECT_TRUE(build_frame<3>(frame_settings(sc), state_3d(), PressureRange{}, {}, {}, moved)
+                    .segments.empty());
 }
 
 TEST(BuildFrame3d, TankEdgesAreTheTwelveEdgesOfItsBox) {
