@@ -164,9 +164,12 @@ FrameSettings frame_settings(const SceneSpec& spec) {
     }
     if (spec.dimension == 2)
         for (const SpongeSpec& sp : spec.sponge_layers) {
-            const bool right = sp.end > sp.start;  // the layer runs on to the wall beyond `end`
-            f.sponge_rects.push_back({right ? static_cast<float>(sp.start) : f.view_min[0], f.view_min[1],
-                                      right ? f.view_max[0] : static_cast<float>(sp.start), f.view_max[1]});
+            // the band runs from `start` on past `end` to the view's edge, along the layer's axis
+            const int a = sp.axis;
+            const bool up = sp.end > sp.start;
+            std::array<float, 2> lo = f.view_min, hi = f.view_max;
+            (up ? lo : hi)[a] = static_cast<float>(sp.start);
+            f.sponge_rects.push_back({lo[0], lo[1], hi[0], hi[1]});
         }
     if (spec.dimension == 3) settings_3d(spec, f);
     return f;

@@ -72,11 +72,13 @@ struct CollisionParams {
     Real restitution = 0.2;  // e: 0 perfectly inelastic, 1 elastic
 };
 
-// a sponge layer along x (sponge_layer.hpp): damping rate 0 at `start`, `rate` at `end` and beyond
+// a sponge layer along an axis (sponge_layer.hpp): damping rate 0 at `start`, `rate` at `end`
+// and beyond
 struct SpongeLayer {
     Real start = 0;  // [m]
-    Real end = 0;    // [m], != start; end < start: the layer lies towards -x
+    Real end = 0;    // [m], != start; end < start: the layer lies towards -axis
     Real rate = 0;   // [1/s]
+    int axis = 0;    // 0 x, 1 y, 2 z: the coordinate start and end are on
 };
 
 /// Where a wall is solid (for the leak check fluid_inside_walls()): a tank is solid outside its

@@ -9,7 +9,7 @@ void absorb_waves(const Params<D>& prm, Particles<D>& pa, Real dt) {
     for_each_index(static_cast<Index>(pa.size()), [&](Index i) {
         if (pa.kind[i] != Kind::Fluid) return;  // walls keep theirs, bodies move rigidly
         Real sigma = 0;
-        for (const SpongeLayer& s : prm.sponges) sigma += sponge_rate(s, pa.x[i][0]);
+        for (const SpongeLayer& s : prm.sponges) sigma += sponge_rate(s, pa.x[i][s.axis]);
         if (sigma > 0) pa.u[i] /= 1 + dt * sigma;
     });
 }

@@ -11,7 +11,7 @@
 
 namespace isph {
 
-/// sigma(x) [1/s] of one layer at horizontal position x.
+/// sigma(x) [1/s] of one layer at position x along its axis.
 inline Real sponge_rate(const SpongeLayer& s, Real x) {
     const Real f = std::clamp((x - s.start) / (s.end - s.start), Real(0), Real(1));
     return s.rate * f * f;

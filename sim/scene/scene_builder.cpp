@@ -88,7 +88,7 @@ Params<D> make_params(const SceneSpec& spec) {
     p.hydrostatic_bodies = m.hydrostatic_bodies;
     p.clamp_negative_pressure = m.clamp_negative_pressure;
     p.surface_pressure = m.surface_pressure;
-    for (const SpongeSpec& sp : spec.sponge_layers) p.sponges.push_back({sp.start, sp.end, sp.rate});
+    for (const SpongeSpec& sp : spec.sponge_layers) p.sponges.push_back({sp.start, sp.end, sp.rate, sp.axis});
     p.ppe.solver = spec.solver.type;
     p.ppe.tolerance = spec.solver.tolerance.value_or(default_tolerance(spec.method.preset, D));
     p.ppe.max_iterations = spec.solver.max_iterations;

@@ -3,6 +3,7 @@
 // documented in docs/scenes.md; keep the two in step.
 #include "scene/scene_loader.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <numbers>
@@ -266,11 +267,16 @@ WaveSpec read_wave(JsonReader& r) {
 
 SpongeSpec read_sponge_layer(JsonReader& r, const SceneSpec& s) {
     SpongeSpec sp;
-    const NumberRange in_x = NumberRange::closed(s.domain.min[0], s.domain.max[0]);
-    sp.start = r.number("start", in_x);
-    sp.end = r.number("end", in_x);
+    const std::vector<std::string> axes =
+        s.dimension == 3 ? std::vector<std::string>{"x", "y", "z"} : std::vector<std::string>{"x", "y"};
+    const std::string axis = r.string_or("axis", "x", axes);
+    sp.axis = static_cast<int>(std::find(axes.begin(), axes.end(), axis) - axes.begin());
+    const NumberRange in_domain = NumberRange::closed(s.domain.min[sp.axis], s.domain.max[sp.axis]);
+    sp.start = r.number("start", in_domain);
+    sp.end = r.number("end", in_domain);
     if (sp.end == sp.start)
-        r.fail_expected("end", "an x other than start (" + format_number(sp.start) +
+        r.fail_expected("end", "a" + std::string(axis == "x" ? "n " : " ") + axis + " other than start (" +
+                                   format_number(sp.start) +
                                    " m): the layer's damping ramps from start to end");
     sp.rate = r.number("rate", NumberRange::positive());
     r.finish();

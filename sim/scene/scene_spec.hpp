@@ -39,11 +39,12 @@ struct WaveSpec {
     double depth = 0.0;          // still-water depth d [m]
 };
 
-/// `sponge_layers/N`: a layer that absorbs waves along x (sim/sponge_layer.hpp).
+/// `sponge_layers/N`: a layer that absorbs waves along one axis (sim/sponge_layer.hpp).
 struct SpongeSpec {
-    double start = 0.0;  // x where the damping begins [m]
-    double end = 0.0;    // x where it reaches `rate`, held beyond [m]
+    double start = 0.0;  // where the damping begins [m]
+    double end = 0.0;    // where it reaches `rate`, held beyond [m]
     double rate = 0.0;   // [1/s]
+    int axis = 0;        // "x", "y" or "z" (3D) as 0, 1, 2: the coordinate start and end are on
 };
 
 struct BodySpec {

@@ -99,6 +99,9 @@ TEST(FrameSettings, SpongeLayersAreBandsUnderTheWalls) {
     EXPECT_TRUE(same(fr.rects[1].color, kSpongeColor));
     EXPECT_TRUE(same(fr.rects[2].color, kWallColor));
     EXPECT_TRUE(frame_settings(scene()).sponge_rects.empty());
+    // a layer along y is a band across the view, from its start on past its end
+    s.sponge_layers = {{0.6, 0.8, 20.0, 1}};
+    EXPECT_EQ(frame_settings(s).sponge_rects[0], (std::array<float, 4>{-0.5f, 0.6f, 1.5f, 1.0f}));
 }
 
 TEST(BuildFrame, OneDiscPerParticleWallsFirst) {

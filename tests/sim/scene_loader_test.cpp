@@ -376,6 +376,15 @@ std::vector<BadScene> bad_scenes() {
             "/sponge_layers/0/rate", {"expected a number > 0, got 0"}),
         bad("SpongeMissingRate", patched(R"({"sponge_layers": [{"start": 0.8, "end": 1.0}]})"),
             "/sponge_layers/0/rate", {"missing required key 'rate'"}),
+        bad("SpongeAlongZIn2d",
+            patched(R"({"sponge_layers": [{"axis": "z", "start": 0.1, "end": 0.2, "rate": 10}]})"),
+            "/sponge_layers/0/axis", {"\"x\"", "\"y\"", "got \"z\""}),
+        bad("SpongeAlongYOutsideTheDomain",
+            patched(R"({"sponge_layers": [{"axis": "y", "start": 0.5, "end": 0.8, "rate": 10}]})"),
+            "/sponge_layers/0/end", {"expected a number in [0, 0.6], got 0.8"}),
+        bad("SpongeAlongYOfZeroLength",
+            patched(R"({"sponge_layers": [{"axis": "y", "start": 0.5, "end": 0.5, "rate": 10}]})"),
+            "/sponge_layers/0/end", {"a y other than start (0.5 m)"}),
         bad("WaveWithoutPaddle", patched(R"({"wave": {"H_over_d": 0.4, "depth": 0.3}})"), "/wave",
             {"a wall of motion \"wave_paddle\"", "found none in /walls"}),
         bad("PaddleWithoutWave",
@@ -607,6 +616,24 @@ constexpr const char* kMinimal3d = R"({
 })";
 
 std::string patched_3d(const std::string& patch) { return patched_scene(kMinimal3d, patch); }
+
+// a layer's axis: x unless given; in 3D z too, its start and end in the domain's z range
+TEST(SceneLoader, SpongeLayersAlongAnyAxis) {
+    EXPECT_EQ(parse_scene_text(patched(R"({"sponge_layers": [{"start": 0.8, "end": 1.0, "rate": 5}]})"),
+                               "a.json").sponge_layers[0].axis, 0);
+    const SceneSpec s = parse_scene_text(
+        patched_3d(R"({"sponge_layers": [{"axis": "z", "start": 0.3, "end": 0.4, "rate": 5},
+                                        {"axis": "y", "start": 0.5, "end": 0.6, "rate": 5}]})"),
+        "a.json");
+    ASSERT_EQ(s.sponge_layers.size(), 2u);
+    EXPECT_EQ(s.sponge_layers[0].axis, 2);
+    EXPECT_DOUBLE_EQ(s.sponge_layers[0].end, 0.4);
+    EXPECT_EQ(s.sponge_layers[1].axis, 1);
+    EXPECT_THROW(parse_scene_text(patched_3d(R"({"sponge_layers": [{"axis": "z", "start": 0.3,
+                                                                    "end": 0.5, "rate": 5}]})"),
+                                  "a.json"),
+                 InputError);  // z beyond the domain's 0.4
+}
 
 TEST(SceneLoader, CameraAndClipOfA3dScene) {
     const SceneSpec none = parse_scene_text(kMinimal3d, "a.json");

@@ -40,5 +40,21 @@ TEST(SpongeLayer, RelaxesTheFluidOnlyAndOnlyInsideTheLayers) {
     EXPECT_EQ(pa.u[4], u);
 }
 
+// a layer along y or z damps by that coordinate alone
+TEST(SpongeLayer, ActsAlongItsAxis) {
+    Params<3> prm;
+    prm.sponges = {{0.5, 0.6, 20.0, 2}, {0.1, 0.0, 10.0, 1}};  // z towards +z, y towards -y
+    Particles<3> pa;
+    const Vec<3> u(0.3, -0.4, 0.1);
+    pa.add({0.9, 0.5, 0.55}, u, 1, 1000, Kind::Fluid, -1);  // z layer, sigma 5 (x, y ignored)
+    pa.add({0.55, 0.0, 0.2}, u, 1, 1000, Kind::Fluid, -1);  // y layer's end, sigma 10
+    pa.add({0.55, 0.3, 0.2}, u, 1, 1000, Kind::Fluid, -1);  // in neither
+    const Real dt = 0.01;
+    absorb_waves<3>(prm, pa, dt);
+    EXPECT_EQ(pa.u[0], u / (1 + dt * 5.0));
+    EXPECT_EQ(pa.u[1], u / (1 + dt * 10.0));
+    EXPECT_EQ(pa.u[2], u);
+}
+
 }  // namespace
 }  // namespace isph
