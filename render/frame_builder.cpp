@@ -1,6 +1,7 @@
 #include "frame_builder.hpp"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <cstdio>
 #include <numeric>
@@ -166,6 +167,7 @@ FrameSettings frame_settings(const SceneSpec& spec) {
         for (const SpongeSpec& sp : spec.sponge_layers) {
             // the band runs from `start` on past `end` to the view's edge, along the layer's axis
             const int a = sp.axis;
+            assert(a == 0 || a == 1);  // the loader admits z in 3D only
             const bool up = sp.end > sp.start;
             std::array<float, 2> lo = f.view_min, hi = f.view_max;
             (up ? lo : hi)[a] = static_cast<float>(sp.start);

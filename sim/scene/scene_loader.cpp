@@ -267,9 +267,10 @@ WaveSpec read_wave(JsonReader& r) {
 
 SpongeSpec read_sponge_layer(JsonReader& r, const SceneSpec& s) {
     SpongeSpec sp;
-    const std::vector<std::string> axes =
-        s.dimension == 3 ? std::vector<std::string>{"x", "y", "z"} : std::vector<std::string>{"x", "y"};
+    const std::vector<std::string> axes = {"x", "y", "z"};
     const std::string axis = r.string_or("axis", "x", axes);
+    if (axis == "z" && s.dimension != 3)
+        r.fail_expected("axis", "\"x\" or \"y\" in a 2D scene (\"z\" needs \"dimension\": 3)");
     sp.axis = static_cast<int>(std::find(axes.begin(), axes.end(), axis) - axes.begin());
     const NumberRange in_domain = NumberRange::closed(s.domain.min[sp.axis], s.domain.max[sp.axis]);
     sp.start = r.number("start", in_domain);

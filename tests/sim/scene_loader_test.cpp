@@ -378,7 +378,7 @@ std::vector<BadScene> bad_scenes() {
             "/sponge_layers/0/rate", {"missing required key 'rate'"}),
         bad("SpongeAlongZIn2d",
             patched(R"({"sponge_layers": [{"axis": "z", "start": 0.1, "end": 0.2, "rate": 10}]})"),
-            "/sponge_layers/0/axis", {"\"x\"", "\"y\"", "got \"z\""}),
+            "/sponge_layers/0/axis", {"\"x\" or \"y\" in a 2D scene", "needs \"dimension\": 3", "got \"z\""}),
         bad("SpongeAlongYOutsideTheDomain",
             patched(R"({"sponge_layers": [{"axis": "y", "start": 0.5, "end": 0.8, "rate": 10}]})"),
             "/sponge_layers/0/end", {"expected a number in [0, 0.6], got 0.8"}),
