@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "amg_preconditioner.hpp"
 #include "isph_step.hpp"
 #include "ppe_solver.hpp"
 #include "scene/scene_builder.hpp"
@@ -103,10 +104,18 @@ int main(int argc, char** argv) {
             // the loop streams the pairs' kernel values (W and dW/dr / r share the lines), the
             // row offsets and the result
             const double nb_bytes = double(nb.w.size()) * sizeof(PairWeight) + double(np) * (4 + 8);
+            // one V-cycle of the default preconditioner (our threaded cycle), the other half of
+            // an amg-pcg iteration
+            AmgPreconditioner amg{AmgOptions{}};
+            amg.setup(A);
+            std::vector<Real> zv(static_cast<std::size_t>(n));
+            const double t_cycle = best_of(50, [&] { amg.apply(b, zv); });
             std::printf("{\"stream_triad_GBs\": %.2f, \"matvec_GBs\": %.2f, \"matvec_fraction\": %.2f, "
-                        "\"neighbour_loop_GBs\": %.2f, \"neighbour_fraction\": %.2f, \"threads\": %d}\n",
+                        "\"neighbour_loop_GBs\": %.2f, \"neighbour_fraction\": %.2f, \"matvec_ms\": %.3f, "
+                        "\"vcycle_ms\": %.3f, \"threads\": %d}\n",
                         stream, mv_bytes / t_mv / 1e9, mv_bytes / t_mv / 1e9 / stream,
-                        nb_bytes / t_nb / 1e9, nb_bytes / t_nb / 1e9 / stream, threads);
+                        nb_bytes / t_nb / 1e9, nb_bytes / t_nb / 1e9 / stream, 1e3 * t_mv, 1e3 * t_cycle,
+                        threads);
             std::fflush(stdout);
         }
         struct Case { std::string name; std::string solver; AmgOptions amg; double tol; };

@@ -1,0 +1,102 @@
+// CsrMatrix::multiply and rows_by_fours: each row's sum has the bits of adding its terms one at a
+// time in column order, whatever the rows' lengths and the thread count.
+#include "sparse_matrix.hpp"
+
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <random>
+#include <vector>
+
+namespace isph {
+namespace {
+
+// rows of random lengths (0 to 60, so the four rows of a group rarely end together), and values
+// of magnitudes from 1e-8 to 1e8, so a sum taken in another order gives other bits
+CsrMatrix uneven(Index rows, Index cols, unsigned seed) {
+    std::mt19937 rng(seed);
+    std::uniform_int_distribution<int> len(0, 60), column(0, cols - 1), expo(-8, 8);
+    std::uniform_real_distribution<double> mant(-1.0, 1.0);
+    CsrMatrix A;
+    A.rows = rows;
+    A.row_ptr.push_back(0);
+    for (Index i = 0; i < rows; ++i) {
+        const int m = len(rng);
+        std::vector<Index> c(static_cast<std::size_t>(m));
+        for (Index& j : c) j = column(rng);
+        std::sort(c.begin(), c.end());
+        for (Index j : c) {
+            A.col.push_back(j);
+            A.val.push_back(mant(rng) * std::pow(10.0, expo(rng)));
+        }
+        A.row_ptr.push_back(static_cast<Index>(A.col.size()));
+    }
+    return A;
+}
+
+std::vector<Real> serial_product(const CsrMatrix& A, const std::vector<Real>& x) {
+    std::vector<Real> y(static_cast<std::size_t>(A.rows));
+    for (Index i = 0; i < A.rows; ++i) {
+        Real s = 0;
+        for (Index k = A.row_ptr[i]; k < A.row_ptr[i + 1]; ++k) s += A.val[k] * x[A.col[k]];
+        y[i] = s;
+    }
+    return y;
+}
+
+TEST(CsrMatrix, ProductHasTheBitsOfEachRowSummedInColumnOrder) {
+    // 4 g + r rows for every remainder r, so the last group is partial in three of the four
+    for (Index rows : {4001, 4002, 4003, 4004, 3, 1}) {
+        const CsrMatrix A = uneven(rows, 5000, 17u + static_cast<unsigned>(rows));
+        std::mt19937 rng(5);
+        std::uniform_real_distribution<double> u(-1.0, 1.0);
+        std::vector<Real> x(5000);
+        for (Real& v : x) v = u(rng) * std::pow(10.0, std::uniform_int_distribution<int>(-6, 6)(rng));
+        const std::vector<Real> want = serial_product(A, x);
+        for (int threads : {1, 2}) {
+            const int saved = omp_get_max_threads();
+            omp_set_num_threads(threads);
+            std::vector<Real> y(static_cast<std::size_t>(rows), -1.0);
+            A.multiply(x, y);
+            omp_set_num_threads(saved);
+            EXPECT_EQ(0, std::memcmp(y.data(), want.data(), y.size() * sizeof(Real)))
+                << rows << " rows, " << threads << " threads";
+        }
+        // the order matters for these values: summed backwards, some row comes out different
+        bool order_matters = false;
+        for (Index i = 0; i < rows && !order_matters; ++i) {
+            Real s = 0;
+            for (Index k = A.row_ptr[i + 1] - 1; k >= A.row_ptr[i]; --k) s += A.val[k] * x[A.col[k]];
+            order_matters = s != want[i];
+        }
+        if (rows > 100) {
+            EXPECT_TRUE(order_matters) << rows << " rows";
+        }
+    }
+}
+
+TEST(CsrMatrix, RowsByFoursStartsEachSumAtItsOwnValue) {
+    // the multigrid residual's form: s = b_i, then s -= a_ik x_k
+    const CsrMatrix A = uneven(1027, 800, 3u);
+    std::vector<Real> x(800), b(1027);
+    for (std::size_t k = 0; k < x.size(); ++k) x[k] = std::sin(0.7 * double(k)) * 1e3;
+    for (std::size_t i = 0; i < b.size(); ++i) b[i] = std::cos(0.3 * double(i)) * 1e5;
+    std::vector<Real> got(b.size(), 0.0), want(b.size());
+    for (Index i = 0; i < A.rows; ++i) {
+        Real s = b[i];
+        for (Index k = A.row_ptr[i]; k < A.row_ptr[i + 1]; ++k) s -= A.val[k] * x[A.col[k]];
+        want[i] = s;
+    }
+    for (Index g = 0; g < row_groups(A.rows); ++g)
+        rows_by_fours(
+            A, g, [&](Index i) { return b[i]; },
+            [&](Real s, Index k) { return s - A.val[k] * x[A.col[k]]; },
+            [&](Index i, Real s) { got[i] = s; });
+    EXPECT_EQ(0, std::memcmp(got.data(), want.data(), got.size() * sizeof(Real)));
+}
+
+}  // namespace
+}  // namespace isph
