@@ -10,12 +10,10 @@ namespace {
 // Below this many rows a level's loops run on one thread: waking the team costs more than them.
 constexpr Index kParallelRows = 8192;
 
-// The row groups of rows_by_fours of an n-row level, in parallel from kParallelRows rows
 template <class F>
-void for_row_groups(Index n, F&& f) {
-    const Index groups = row_groups(n);
+void for_rows(Index n, F&& f) {
 #pragma omp parallel for schedule(static) if (n >= kParallelRows)
-    for (Index g = 0; g < groups; ++g) f(g);
+    for (Index i = 0; i < n; ++i) f(i);
 }
 
 CsrMatrix transpose(const CsrMatrix& P, Index cols) {
@@ -95,31 +93,13 @@ void MultigridCycle::smooth(Level& L, bool forward) {
         }
         x[i] += s * L.inv_l1[i];
     };
-    // Within a block each row waits on the last (it reads the x just written); the rows of two
-    // blocks do not (each reads the other's x_old), so blocks go in pairs, swept side by side
-    // row by row: two chains in flight, the same operations on the same values
-    const Index pairs = (nb + 1) / 2;
 #pragma omp parallel for schedule(static) if (n >= kParallelRows && nb > 1)
-    for (Index q = 0; q < pairs; ++q) {
-        const Index b0 = 2 * q, b1 = std::min(2 * q + 1, nb);  // b1 == nb: no second block
-        const Index lo0 = L.block[b0], hi0 = L.block[b0 + 1];
-        const Index lo1 = b1 < nb ? L.block[b1] : hi0, hi1 = b1 < nb ? L.block[b1 + 1] : hi0;
-        const Index both = std::min(hi0 - lo0, hi1 - lo1);
-        if (forward) {
-            for (Index t = 0; t < both; ++t) {
-                row(lo0 + t, lo0, hi0);
-                row(lo1 + t, lo1, hi1);
-            }
-            for (Index i = lo0 + both; i < hi0; ++i) row(i, lo0, hi0);
-            for (Index i = lo1 + both; i < hi1; ++i) row(i, lo1, hi1);
-        } else {
-            for (Index t = 0; t < both; ++t) {
-                row(hi0 - 1 - t, lo0, hi0);
-                row(hi1 - 1 - t, lo1, hi1);
-            }
-            for (Index i = hi0 - 1 - both; i >= lo0; --i) row(i, lo0, hi0);
-            for (Index i = hi1 - 1 - both; i >= lo1; --i) row(i, lo1, hi1);
-        }
+    for (Index b = 0; b < nb; ++b) {
+        const Index lo = L.block[b], hi = L.block[b + 1];
+        if (forward)
+            for (Index i = lo; i < hi; ++i) row(i, lo, hi);
+        else
+            for (Index i = hi - 1; i >= lo; --i) row(i, lo, hi);
     }
 }
 
@@ -133,42 +113,23 @@ void MultigridCycle::cycle(std::size_t l) {
     }
     std::fill(L.x.begin(), L.x.end(), 0.0);
     smooth(L, true);
-    // the residual, its restriction and the interpolation: row sums in fours (rows_by_fours)
-    {
-        const Index* c = L.A.col.data();
-        const Real* v = L.A.val.data();
-        const Real* x = L.x.data();
-        for_row_groups(n, [&](Index g) {
-            rows_by_fours(
-                L.A, g, [&](Index i) { return L.b[i]; },
-                [&](Real s, Index k) { return s - v[k] * x[c[k]]; },
-                [&](Index i, Real s) { L.res[i] = s; });
-        });
-    }
+    for_rows(n, [&](Index i) {
+        Real s = L.b[i];
+        for (Index k = L.A.row_ptr[i]; k < L.A.row_ptr[i + 1]; ++k) s -= L.A.val[k] * L.x[L.A.col[k]];
+        L.res[i] = s;
+    });
     Level& C = levels_[l + 1];
-    {
-        const Index* c = L.R.col.data();
-        const Real* v = L.R.val.data();
-        const Real* res = L.res.data();
-        for_row_groups(C.A.rows, [&](Index g) {
-            rows_by_fours(
-                L.R, g, [](Index) { return Real(0); },
-                [&](Real s, Index k) { return s + v[k] * res[c[k]]; },
-                [&](Index i, Real s) { C.b[i] = s; });
-        });
-    }
+    for_rows(C.A.rows, [&](Index c) {
+        Real s = 0;
+        for (Index k = L.R.row_ptr[c]; k < L.R.row_ptr[c + 1]; ++k) s += L.R.val[k] * L.res[L.R.col[k]];
+        C.b[c] = s;
+    });
     cycle(l + 1);
-    {
-        const Index* c = L.P.col.data();
-        const Real* v = L.P.val.data();
-        const Real* xc = C.x.data();
-        for_row_groups(n, [&](Index g) {
-            rows_by_fours(
-                L.P, g, [](Index) { return Real(0); },
-                [&](Real s, Index k) { return s + v[k] * xc[c[k]]; },
-                [&](Index i, Real s) { L.x[i] += s; });
-        });
-    }
+    for_rows(n, [&](Index i) {
+        Real s = 0;
+        for (Index k = L.P.row_ptr[i]; k < L.P.row_ptr[i + 1]; ++k) s += L.P.val[k] * C.x[L.P.col[k]];
+        L.x[i] += s;
+    });
     smooth(L, false);
 }
 

@@ -1,5 +1,6 @@
-// CsrMatrix::multiply and rows_by_fours: each row's sum has the bits of adding its terms one at a
-// time in column order, whatever the rows' lengths and the thread count.
+// CsrMatrix::multiply: each row's sum has the bits of adding its terms one at a time in column
+// order, whatever the rows' lengths and the thread count (CG's and every residual's bits rest
+// on it).
 #include "sparse_matrix.hpp"
 
 #include <gtest/gtest.h>
@@ -14,7 +15,7 @@
 namespace isph {
 namespace {
 
-// rows of random lengths (0 to 60, so the four rows of a group rarely end together), and values
+// rows of random lengths (0 to 60), and values
 // of magnitudes from 1e-8 to 1e8, so a sum taken in another order gives other bits
 CsrMatrix uneven(Index rows, Index cols, unsigned seed) {
     std::mt19937 rng(seed);
@@ -48,7 +49,7 @@ std::vector<Real> serial_product(const CsrMatrix& A, const std::vector<Real>& x)
 }
 
 TEST(CsrMatrix, ProductHasTheBitsOfEachRowSummedInColumnOrder) {
-    // 4 g + r rows for every remainder r, so the last group is partial in three of the four
+    // row counts that split unevenly between the threads
     for (Index rows : {4001, 4002, 4003, 4004, 3, 1}) {
         const CsrMatrix A = uneven(rows, 5000, 17u + static_cast<unsigned>(rows));
         std::mt19937 rng(5);
@@ -76,26 +77,6 @@ TEST(CsrMatrix, ProductHasTheBitsOfEachRowSummedInColumnOrder) {
             EXPECT_TRUE(order_matters) << rows << " rows";
         }
     }
-}
-
-TEST(CsrMatrix, RowsByFoursStartsEachSumAtItsOwnValue) {
-    // the multigrid residual's form: s = b_i, then s -= a_ik x_k
-    const CsrMatrix A = uneven(1027, 800, 3u);
-    std::vector<Real> x(800), b(1027);
-    for (std::size_t k = 0; k < x.size(); ++k) x[k] = std::sin(0.7 * double(k)) * 1e3;
-    for (std::size_t i = 0; i < b.size(); ++i) b[i] = std::cos(0.3 * double(i)) * 1e5;
-    std::vector<Real> got(b.size(), 0.0), want(b.size());
-    for (Index i = 0; i < A.rows; ++i) {
-        Real s = b[i];
-        for (Index k = A.row_ptr[i]; k < A.row_ptr[i + 1]; ++k) s -= A.val[k] * x[A.col[k]];
-        want[i] = s;
-    }
-    for (Index g = 0; g < row_groups(A.rows); ++g)
-        rows_by_fours(
-            A, g, [&](Index i) { return b[i]; },
-            [&](Real s, Index k) { return s - A.val[k] * x[A.col[k]]; },
-            [&](Index i, Real s) { got[i] = s; });
-    EXPECT_EQ(0, std::memcmp(got.data(), want.data(), got.size() * sizeof(Real)));
 }
 
 }  // namespace
