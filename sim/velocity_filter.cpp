@@ -1,6 +1,7 @@
 #include "velocity_filter.hpp"
 
-#include <cassert>
+#include <stdexcept>
+#include <string>
 
 #include "parallel.hpp"
 #include "sph_operators.hpp"
@@ -36,9 +37,13 @@ template <int D>
 void velocity_filter(const Params<D>& prm, const Particles<D>& pa, const NeighbourList<D>& nb,
                      const VelocityFilterArrays<D>& sc, std::span<Vec<D>> u) {
     const Index n = static_cast<Index>(pa.size());
-    [[maybe_unused]] const std::size_t ns = static_cast<std::size_t>(n);
-    assert(sc.L.size() >= ns && sc.moment.size() >= ns && sc.shepard.size() >= ns &&
-           sc.r1.size() >= ns && sc.r2.size() >= ns);
+    // the arrays are lent by the step (borrowed from other stages), so a size is checked in
+    // every build, not only where assert is compiled in: a short one would be written past
+    const std::size_t ns = static_cast<std::size_t>(n);
+    if (sc.L.size() < ns || sc.moment.size() < ns || sc.shepard.size() < ns ||
+        sc.r1.size() < ns || sc.r2.size() < ns)
+        throw std::invalid_argument("velocity_filter: the lent arrays are shorter than the " +
+                                    std::to_string(n) + " particles");
     const Real W0 = prm.kernel.W(0);
     const Real V = prm.volume;
     // R u, with the fluid side's geometry in the same pass: its kernel moment, Shepard sum and

@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <cstring>
 #include <limits>
+#include <stdexcept>
 #include <vector>
 
 #include "run_scene.hpp"
@@ -220,6 +221,20 @@ TEST(VelocityFilter, OneAndTwoThreadsGiveTheSameBits) {
     ASSERT_EQ(out[0].size(), out[1].size());
     EXPECT_EQ(std::memcmp(out[0].data(), out[1].data(), out[0].size() * sizeof(Vec<2>)), 0);
     EXPECT_GT(largest_change<2>(out[0], std::vector<Vec<2>>(out[0].size(), Vec<2>::Zero())), 0.1);
+}
+
+// the step lends the filter arrays of other stages: one too short is refused in every build
+// (it was an assert, compiled out of the Release builds CI runs), before anything is written
+TEST(VelocityFilter, RefusesLentArraysShorterThanTheParticles) {
+    Block b(12, 8);
+    for (std::size_t i = 0; i < b.pa.size(); ++i) b.pa.u[i] = Vec<2>(std::sin(37.0 * b.pa.x[i][0]), 0.0);
+    const std::vector<Vec<2>> u0 = b.pa.u;
+    VelocityFilterScratch<2> short_scratch;
+    const VelocityFilterArrays<2> a = short_scratch.arrays(b.pa.size() - 1);
+    EXPECT_THROW(velocity_filter<2>(b.prm, b.pa, b.nb, a, b.pa.u), std::invalid_argument);
+    EXPECT_EQ(std::memcmp(u0.data(), b.pa.u.data(), u0.size() * sizeof(Vec<2>)), 0);
+    VelocityFilterScratch<2> full;
+    EXPECT_NO_THROW(velocity_filter<2>(b.prm, b.pa, b.nb, full.arrays(b.pa.size()), b.pa.u));
 }
 
 // scenes/still_water.json at H/20 with 2 ms steps: without the filter the surface mode grows
