@@ -104,9 +104,11 @@ int main(int argc, char** argv) {
             // the loop streams the pairs' kernel values (W and dW/dr / r share the lines), the
             // row offsets and the result
             const double nb_bytes = double(nb.w.size()) * sizeof(PairWeight) + double(np) * (4 + 8);
-            // one V-cycle of the default preconditioner (our threaded cycle), the other half of
-            // an amg-pcg iteration
-            AmgPreconditioner amg{AmgOptions{}};
+            // one V-cycle of the scene's preconditioner on our threads, the other half of an
+            // amg-pcg iteration
+            AmgOptions cycle_options = prm.ppe.amg;
+            cycle_options.threaded_cycle = true;
+            AmgPreconditioner amg{cycle_options};
             amg.setup(A);
             std::vector<Real> zv(static_cast<std::size_t>(n));
             const double t_cycle = best_of(50, [&] { amg.apply(b, zv); });

@@ -39,11 +39,11 @@ void velocity_filter(const Params<D>& prm, const Particles<D>& pa, const Neighbo
     const Index n = static_cast<Index>(pa.size());
     // the arrays are lent by the step (borrowed from other stages), so a size is checked in
     // every build, not only where assert is compiled in: a short one would be written past
-    const std::size_t ns = static_cast<std::size_t>(n);
+    const std::size_t ns = pa.size();
     if (sc.L.size() < ns || sc.moment.size() < ns || sc.shepard.size() < ns ||
-        sc.r1.size() < ns || sc.r2.size() < ns)
-        throw std::invalid_argument("velocity_filter: the lent arrays are shorter than the " +
-                                    std::to_string(n) + " particles");
+        sc.r1.size() < ns || sc.r2.size() < ns || u.size() < ns)
+        throw std::invalid_argument("velocity_filter: the lent arrays or the velocities are "
+                                    "shorter than the " + std::to_string(n) + " particles");
     const Real W0 = prm.kernel.W(0);
     const Real V = prm.volume;
     // R u, with the fluid side's geometry in the same pass: its kernel moment, Shepard sum and

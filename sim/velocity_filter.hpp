@@ -53,8 +53,9 @@ struct VelocityFilterScratch {
 };
 
 /// Applies u <- u - eps R(R u) to the fluid particles' velocities (eps = the filter's
-/// coefficient), working in `arrays` (each at least n long; their contents on entry do not
-/// matter). Gather-only: the same bits at any thread count.
+/// coefficient), working in `arrays` (each at least n long, as u must be, or it throws
+/// std::invalid_argument; their contents on entry do not matter). Gather-only: the same bits at
+/// any thread count.
 template <int D>
 void velocity_filter(const Params<D>& prm, const Particles<D>& pa, const NeighbourList<D>& nb,
                      const VelocityFilterArrays<D>& arrays, std::span<Vec<D>> u);

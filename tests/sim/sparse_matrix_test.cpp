@@ -1,6 +1,6 @@
 // CsrMatrix::multiply: each row's sum has the bits of adding its terms one at a time in column
-// order, whatever the rows' lengths and the thread count (CG's and every residual's bits rest
-// on it).
+// order, whatever the rows' lengths and the thread count (CG's products and residuals rest on
+// it).
 #include "sparse_matrix.hpp"
 
 #include <gtest/gtest.h>
@@ -15,8 +15,8 @@
 namespace isph {
 namespace {
 
-// rows of random lengths (0 to 60), and values
-// of magnitudes from 1e-8 to 1e8, so a sum taken in another order gives other bits
+// rows of random lengths (0 to 60), and values of magnitudes up to 1e8 and down to 1e-8 and
+// below, so a sum taken in another order gives other bits
 CsrMatrix uneven(Index rows, Index cols, unsigned seed) {
     std::mt19937 rng(seed);
     std::uniform_int_distribution<int> len(0, 60), column(0, cols - 1), expo(-8, 8);
@@ -49,7 +49,7 @@ std::vector<Real> serial_product(const CsrMatrix& A, const std::vector<Real>& x)
 }
 
 TEST(CsrMatrix, ProductHasTheBitsOfEachRowSummedInColumnOrder) {
-    // row counts that split unevenly between the threads
+    // odd and even row counts (an odd count splits unevenly on two threads), and tiny ones
     for (Index rows : {4001, 4002, 4003, 4004, 3, 1}) {
         const CsrMatrix A = uneven(rows, 5000, 17u + static_cast<unsigned>(rows));
         std::mt19937 rng(5);

@@ -223,18 +223,34 @@ TEST(VelocityFilter, OneAndTwoThreadsGiveTheSameBits) {
     EXPECT_GT(largest_change<2>(out[0], std::vector<Vec<2>>(out[0].size(), Vec<2>::Zero())), 0.1);
 }
 
-// the step lends the filter arrays of other stages: one too short is refused in every build
-// (it was an assert, compiled out of the Release builds CI runs), before anything is written
+// the step lends the filter arrays of other stages: one too short (each of the five in turn, and
+// the velocities) is refused in every build (it was an assert, compiled out of the Release builds
+// CI runs), before anything is written; full-length ones filter
 TEST(VelocityFilter, RefusesLentArraysShorterThanTheParticles) {
     Block b(12, 8);
-    for (std::size_t i = 0; i < b.pa.size(); ++i) b.pa.u[i] = Vec<2>(std::sin(37.0 * b.pa.x[i][0]), 0.0);
+    for (std::size_t i = 0; i < b.pa.size(); ++i)
+        b.pa.u[i] = Vec<2>(std::sin(37.0 * b.pa.x[i][0] + 11.0 * b.pa.x[i][1]),
+                           std::cos(53.0 * b.pa.x[i][1] - 7.0 * b.pa.x[i][0]));
     const std::vector<Vec<2>> u0 = b.pa.u;
-    VelocityFilterScratch<2> short_scratch;
-    const VelocityFilterArrays<2> a = short_scratch.arrays(b.pa.size() - 1);
-    EXPECT_THROW(velocity_filter<2>(b.prm, b.pa, b.nb, a, b.pa.u), std::invalid_argument);
-    EXPECT_EQ(std::memcmp(u0.data(), b.pa.u.data(), u0.size() * sizeof(Vec<2>)), 0);
+    const std::size_t n = b.pa.size();
     VelocityFilterScratch<2> full;
-    EXPECT_NO_THROW(velocity_filter<2>(b.prm, b.pa, b.nb, full.arrays(b.pa.size()), b.pa.u));
+    for (int which = 0; which < 6; ++which) {
+        VelocityFilterArrays<2> a = full.arrays(n);
+        std::span<Vec<2>> u(b.pa.u);
+        switch (which) {
+            case 0: a.L = a.L.first(n - 1); break;
+            case 1: a.moment = a.moment.first(n - 1); break;
+            case 2: a.shepard = a.shepard.first(n - 1); break;
+            case 3: a.r1 = a.r1.first(n - 1); break;
+            case 4: a.r2 = a.r2.first(n - 1); break;
+            default: u = u.first(n - 1); break;
+        }
+        EXPECT_THROW(velocity_filter<2>(b.prm, b.pa, b.nb, a, u), std::invalid_argument) << which;
+        EXPECT_EQ(std::memcmp(u0.data(), b.pa.u.data(), n * sizeof(Vec<2>)), 0) << which;
+    }
+    EXPECT_NO_THROW(velocity_filter<2>(b.prm, b.pa, b.nb, full.arrays(n), b.pa.u));
+    // the filter moves these velocities (by 3.8e-3 m/s at most), so the memcmp above could fail
+    EXPECT_GT(largest_change<2>(u0, b.pa.u), 1e-3);
 }
 
 // scenes/still_water.json at H/20 with 2 ms steps: without the filter the surface mode grows
