@@ -64,10 +64,12 @@ void MultigridCycle::setup(MultigridHierarchy h) {
                 }
                 if (d + off > 0) L.inv_l1[i] = 1.0 / (d + off);
             }
-        L.b.assign(static_cast<std::size_t>(n), 0.0);
-        L.x.assign(static_cast<std::size_t>(n), 0.0);
+        if (l > 0) {  // the finest level works in apply()'s r and z
+            L.b.assign(static_cast<std::size_t>(n), 0.0);
+            L.x.assign(static_cast<std::size_t>(n), 0.0);
+        }
         L.res.assign(static_cast<std::size_t>(n), 0.0);
-        L.x_old.assign(static_cast<std::size_t>(n), 0.0);
+        if (nb > 1) L.x_old.assign(static_cast<std::size_t>(n), 0.0);
     }
     const CsrMatrix& C = levels_.back().A;
     Eigen::MatrixXd dense = Eigen::MatrixXd::Zero(C.rows, C.rows);
@@ -76,46 +78,63 @@ void MultigridCycle::setup(MultigridHierarchy h) {
     coarse_.compute(dense);
 }
 
-// One l1 hybrid Gauss-Seidel sweep of A x = b on every block (in row order forward, or in reverse
-// order backward). Off-block values are those of the sweep's start, so blocks are independent.
-void MultigridCycle::smooth(Level& L, bool forward) {
+// The cycle's two l1 hybrid Gauss-Seidel sweeps of A x = b on every block: forward (in row
+// order) from x = 0 on the way down, backward (in reverse order) on the way up. Off-block values
+// are those of the sweep's start, so blocks are independent.
+//
+// From x = 0 a forward sweep sees only the values its block has already set, those of the rows
+// before i: the rest of each row would add exact zeros (a zero product leaves a sum's bits
+// as they are, up to the sign of an exact zero). So it reads the row up to the diagonal and needs
+// neither a zeroed iterate nor a copy of it.
+void MultigridCycle::smooth_from_zero(Level& L, const Real* b, Real* x) {
     const CsrMatrix& A = L.A;
     const Index n = A.rows;
     const Index nb = static_cast<Index>(L.block.size()) - 1;
-    if (nb > 1) std::copy(L.x.begin(), L.x.end(), L.x_old.begin());
-    const Real* x_old = nb > 1 ? L.x_old.data() : L.x.data();
-    Real* x = L.x.data();
-    auto row = [&](Index i, Index lo, Index hi) {
-        Real s = L.b[i];
-        for (Index k = A.row_ptr[i]; k < A.row_ptr[i + 1]; ++k) {
-            const Index j = A.col[k];
-            s -= A.val[k] * (j >= lo && j < hi ? x[j] : x_old[j]);
-        }
-        x[i] += s * L.inv_l1[i];
-    };
 #pragma omp parallel for schedule(static) if (n >= kParallelRows && nb > 1)
-    for (Index b = 0; b < nb; ++b) {
-        const Index lo = L.block[b], hi = L.block[b + 1];
-        if (forward)
-            for (Index i = lo; i < hi; ++i) row(i, lo, hi);
-        else
-            for (Index i = hi - 1; i >= lo; --i) row(i, lo, hi);
+    for (Index blk = 0; blk < nb; ++blk) {
+        const Index lo = L.block[blk], hi = L.block[blk + 1];
+        for (Index i = lo; i < hi; ++i) {
+            Real s = b[i];
+            for (Index k = A.row_ptr[i]; k < A.row_ptr[i + 1] && A.col[k] < i; ++k)
+                if (A.col[k] >= lo) s -= A.val[k] * x[A.col[k]];
+            x[i] = 0.0 + s * L.inv_l1[i];  // 0 + : the += of a zeroed iterate, for -0's sake
+        }
     }
 }
 
-void MultigridCycle::cycle(std::size_t l) {
+// The backward sweep reads the off-block values from L.x_old, which the interpolation just
+// before it has filled (with more than one block).
+void MultigridCycle::smooth_backward(Level& L, const Real* b, Real* x) {
+    const CsrMatrix& A = L.A;
+    const Index n = A.rows;
+    const Index nb = static_cast<Index>(L.block.size()) - 1;
+    const Real* x_old = nb > 1 ? L.x_old.data() : x;
+#pragma omp parallel for schedule(static) if (n >= kParallelRows && nb > 1)
+    for (Index blk = 0; blk < nb; ++blk) {
+        const Index lo = L.block[blk], hi = L.block[blk + 1];
+        for (Index i = hi - 1; i >= lo; --i) {
+            Real s = b[i];
+            for (Index k = A.row_ptr[i]; k < A.row_ptr[i + 1]; ++k) {
+                const Index j = A.col[k];
+                s -= A.val[k] * (j >= lo && j < hi ? x[j] : x_old[j]);
+            }
+            x[i] += s * L.inv_l1[i];
+        }
+    }
+}
+
+void MultigridCycle::cycle(std::size_t l, const Real* b, Real* x) {
     Level& L = levels_[l];
     const Index n = L.A.rows;
     if (l + 1 == levels_.size()) {
-        Eigen::Map<const Eigen::VectorXd> b(L.b.data(), n);
-        Eigen::Map<Eigen::VectorXd>(L.x.data(), n) = coarse_.solve(b);
+        Eigen::Map<const Eigen::VectorXd> bv(b, n);
+        Eigen::Map<Eigen::VectorXd>(x, n) = coarse_.solve(bv);
         return;
     }
-    std::fill(L.x.begin(), L.x.end(), 0.0);
-    smooth(L, true);
+    smooth_from_zero(L, b, x);
     for_rows(n, [&](Index i) {
-        Real s = L.b[i];
-        for (Index k = L.A.row_ptr[i]; k < L.A.row_ptr[i + 1]; ++k) s -= L.A.val[k] * L.x[L.A.col[k]];
+        Real s = b[i];
+        for (Index k = L.A.row_ptr[i]; k < L.A.row_ptr[i + 1]; ++k) s -= L.A.val[k] * x[L.A.col[k]];
         L.res[i] = s;
     });
     Level& C = levels_[l + 1];
@@ -124,20 +143,22 @@ void MultigridCycle::cycle(std::size_t l) {
         for (Index k = L.R.row_ptr[c]; k < L.R.row_ptr[c + 1]; ++k) s += L.R.val[k] * L.res[L.R.col[k]];
         C.b[c] = s;
     });
-    cycle(l + 1);
+    cycle(l + 1, C.b.data(), C.x.data());
+    // the coarse correction, and with it the iterate the backward sweep starts from
+    const bool snapshot = L.block.size() > 2;
     for_rows(n, [&](Index i) {
         Real s = 0;
         for (Index k = L.P.row_ptr[i]; k < L.P.row_ptr[i + 1]; ++k) s += L.P.val[k] * C.x[L.P.col[k]];
-        L.x[i] += s;
+        x[i] += s;
+        if (snapshot) L.x_old[i] = x[i];
     });
-    smooth(L, false);
+    smooth_backward(L, b, x);
 }
 
 void MultigridCycle::apply(std::span<const Real> r, std::span<Real> z) {
-    Level& F = levels_.front();
-    std::copy(r.begin(), r.end(), F.b.begin());
-    cycle(0);
-    std::copy(F.x.begin(), F.x.end(), z.begin());
+    if (r.size() != static_cast<std::size_t>(rows()) || z.size() != r.size())
+        throw std::invalid_argument("multigrid: r and z must have the hierarchy's rows");
+    cycle(0, r.data(), z.data());
 }
 
 }  // namespace isph

@@ -42,10 +42,13 @@ private:
         CsrMatrix A, P, R;            // P to this level from the next, R = P^T
         std::vector<Real> inv_l1;     // 1 / (a_ii + sum of |a_ij| over j outside i's block)
         std::vector<Index> block;     // block boundaries (blocks+1)
+        // right-hand side and iterate of the coarse levels (the finest works in apply()'s r and
+        // z), the residual, and the iterate at the start of the backward sweep
         std::vector<Real> b, x, res, x_old;
     };
-    void smooth(Level& L, bool forward);
-    void cycle(std::size_t l);
+    void smooth_from_zero(Level& L, const Real* b, Real* x);
+    void smooth_backward(Level& L, const Real* b, Real* x);
+    void cycle(std::size_t l, const Real* b, Real* x);
 
     std::vector<Level> levels_;
     Eigen::LDLT<Eigen::MatrixXd> coarse_;  // the coarsest level, solved exactly
