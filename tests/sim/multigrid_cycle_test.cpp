@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <vector>
@@ -138,6 +139,145 @@ TEST(MultigridCycle, CgIterationsCloseToHypresCycle) {
         nrm = std::max(nrm, std::abs(p_hypre[i]));
     }
     EXPECT_LE(err / nrm, 1e-7);
+}
+
+// The textbook V-cycle the class shortcuts, one thread: every sweep over whole rows, the
+// pre-smoothing from an explicitly zeroed iterate, the off-block values from a copy taken at each
+// sweep's start, the restriction as sums over P's rows in order.
+struct ReferenceCycle {
+    struct Level {
+        CsrMatrix A, P;
+        std::vector<Index> block;
+        std::vector<Real> inv_l1;
+    };
+    std::vector<Level> levels;
+    Eigen::LDLT<Eigen::MatrixXd> coarse;
+
+    explicit ReferenceCycle(const MultigridHierarchy& h) {
+        for (std::size_t l = 0; l < h.A.size(); ++l) {
+            Level L;
+            L.A = h.A[l];
+            if (l + 1 < h.A.size()) L.P = h.P[l];
+            const Index n = L.A.rows, nb = std::max<Index>(1, n / MultigridCycle::kBlockRows);
+            for (Index b = 0; b <= nb; ++b) L.block.push_back(static_cast<Index>(static_cast<long long>(n) * b / nb));
+            L.inv_l1.assign(n, 1.0);
+            for (Index b = 0; b < nb; ++b)
+                for (Index i = L.block[b]; i < L.block[b + 1]; ++i) {
+                    Real d = 0, off = 0;
+                    for (Index k = L.A.row_ptr[i]; k < L.A.row_ptr[i + 1]; ++k) {
+                        const Index j = L.A.col[k];
+                        if (j == i) d += L.A.val[k];
+                        else if (j < L.block[b] || j >= L.block[b + 1]) off += std::abs(L.A.val[k]);
+                    }
+                    if (d + off > 0) L.inv_l1[i] = 1.0 / (d + off);
+                }
+            levels.push_back(std::move(L));
+        }
+        const CsrMatrix& C = levels.back().A;
+        Eigen::MatrixXd dense = Eigen::MatrixXd::Zero(C.rows, C.rows);
+        for (Index i = 0; i < C.rows; ++i)
+            for (Index k = C.row_ptr[i]; k < C.row_ptr[i + 1]; ++k) dense(i, C.col[k]) += C.val[k];
+        coarse.compute(dense);
+    }
+    static void sweep(const Level& L, const std::vector<Real>& b, std::vector<Real>& x, bool forward) {
+        const std::vector<Real> x_old = x;
+        for (std::size_t blk = 0; blk + 1 < L.block.size(); ++blk) {
+            const Index lo = L.block[blk], hi = L.block[blk + 1];
+            for (Index q = 0; q < hi - lo; ++q) {
+                const Index i = forward ? lo + q : hi - 1 - q;
+                Real s = b[i];
+                for (Index k = L.A.row_ptr[i]; k < L.A.row_ptr[i + 1]; ++k) {
+                    const Index j = L.A.col[k];
+                    s -= L.A.val[k] * (j >= lo && j < hi ? x[j] : x_old[j]);
+                }
+                x[i] += s * L.inv_l1[i];
+            }
+        }
+    }
+    std::vector<Real> cycle(std::size_t l, const std::vector<Real>& b) {
+        const Level& L = levels[l];
+        const Index n = L.A.rows;
+        if (l + 1 == levels.size()) {
+            Eigen::VectorXd x = coarse.solve(Eigen::Map<const Eigen::VectorXd>(b.data(), n));
+            return {x.data(), x.data() + n};
+        }
+        std::vector<Real> x(n, 0.0), res(n), bc(levels[l + 1].A.rows, 0.0);
+        sweep(L, b, x, true);
+        for (Index i = 0; i < n; ++i) {
+            res[i] = b[i];
+            for (Index k = L.A.row_ptr[i]; k < L.A.row_ptr[i + 1]; ++k) res[i] -= L.A.val[k] * x[L.A.col[k]];
+        }
+        for (Index i = 0; i < n; ++i)  // R = P^T: coarse row c sums its fine rows in order
+            for (Index k = L.P.row_ptr[i]; k < L.P.row_ptr[i + 1]; ++k) bc[L.P.col[k]] += L.P.val[k] * res[i];
+        const std::vector<Real> xc = cycle(l + 1, bc);
+        for (Index i = 0; i < n; ++i) {
+            Real s = 0;
+            for (Index k = L.P.row_ptr[i]; k < L.P.row_ptr[i + 1]; ++k) s += L.P.val[k] * xc[L.P.col[k]];
+            x[i] += s;
+        }
+        sweep(L, b, x, false);
+        return x;
+    }
+};
+
+// The cycle's shortcuts (the pre-smoothing from zero reading rows only up to the diagonal, the
+// finest level in the caller's vectors, the snapshot filled by the interpolation) keep every bit
+// of the textbook cycle above, with 1 and 2 threads: on a 1D hierarchy whose finest level has
+// 16383 rows (three blocks, run in parallel), halved down to 31 rows
+TEST(MultigridCycle, ShortcutsKeepTheBitsOfTheTextbookCycle) {
+    MultigridHierarchy h;
+    Index n = 16383;
+    // the finest level with five entries a row, so that a row's sum has terms to reorder; the
+    // coarser ones need not be P^T A P for a comparison of bits
+    CsrMatrix A;
+    A.rows = n;
+    A.row_ptr.push_back(0);
+    for (Index i = 0; i < n; ++i) {
+        for (Index j = std::max<Index>(0, i - 2); j <= std::min<Index>(n - 1, i + 2); ++j) {
+            A.col.push_back(j);
+            A.val.push_back(j == i ? 6.1 : (std::abs(j - i) == 1 ? -1.7 - 0.1 * std::sin(i + j) : -0.9));
+        }
+        A.row_ptr.push_back(static_cast<Index>(A.col.size()));
+    }
+    h.A.push_back(A);
+    Real scale = 1.0;
+    while (n > 31) {
+        const Index nc = (n - 1) / 2;
+        CsrMatrix P;
+        P.rows = n;
+        P.row_ptr.push_back(0);
+        for (Index i = 0; i < n; ++i) {
+            if (i % 2 == 1) { P.col.push_back(i / 2); P.val.push_back(1.0); }
+            else {
+                if (i / 2 - 1 >= 0) { P.col.push_back(i / 2 - 1); P.val.push_back(0.5); }
+                if (i / 2 < nc) { P.col.push_back(i / 2); P.val.push_back(0.5); }
+            }
+            P.row_ptr.push_back(static_cast<Index>(P.col.size()));
+        }
+        h.P.push_back(P);
+        scale *= 0.5;
+        h.A.push_back(tridiagonal(nc, -scale, 2.0 * scale));  // P^T A P
+        n = nc;
+    }
+    ASSERT_GE(h.A.front().rows, 2 * MultigridCycle::kBlockRows);
+    ReferenceCycle ref(h);
+    MultigridCycle mg;
+    mg.setup(h);
+    const std::vector<Real> r = wave(h.A.front().rows, 0.37);
+    const std::vector<Real> expected = ref.cycle(0, r);
+    Real moved = 0;
+    for (Real v : expected) moved = std::max(moved, std::abs(v));
+    ASSERT_GT(moved, 1.0);  // the comparison below compares something
+    const int saved = omp_get_max_threads();
+    for (int threads : {1, 2}) {
+        omp_set_num_threads(threads);
+        std::vector<Real> z(r.size(), -7.0);  // whatever the caller's z holds
+        mg.apply(r, z);
+        EXPECT_EQ(0, std::memcmp(z.data(), expected.data(), z.size() * sizeof(Real))) << threads << " threads";
+    }
+    omp_set_num_threads(saved);
+    std::vector<Real> short_z(r.size() - 1);
+    EXPECT_THROW(mg.apply(r, short_z), std::invalid_argument);
 }
 
 }  // namespace
