@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -71,6 +72,47 @@ std::span<const Index> radix_ascending(std::span<Index> v) {
         std::swap(a, b);
     }
     return {a, m};
+}
+
+// How many of the candidates xs[kb, ke) (ids[kb, ke)) lie within the support of xi, i itself
+// not counted: the search's first pass, over about twice the neighbours. Cloned like rank_into;
+// the fill pass tests the same squared_distance, so the two agree at every vector width (and
+// the fill checks that they do before it writes a row).
+template <int D>
+inline Real squared_distance(const Real* a, const Real* b) {
+    Real d2 = (a[0] - b[0]) * (a[0] - b[0]);
+    for (int d = 1; d < D; ++d) d2 += (a[d] - b[d]) * (a[d] - b[d]);
+    return d2;
+}
+
+template <int D>
+ISPH_RANK_CLONES Index count_within(const Real* xs, const Index* ids, Index kb, Index ke,
+                                    const Real* xi, Index i, Real rc2) {
+    Index c = 0;
+#pragma omp simd reduction(+ : c)
+    for (Index k = kb; k < ke; ++k)
+        c += static_cast<Index>((squared_distance<D>(xi, xs + D * k) < rc2) & (ids[k] != i));
+    return c;
+}
+
+// The kernel of one row's pairs: r = sqrt(r2[q]) into r2[q], W and dW/dr / r into w[q] (0 at
+// r = 0, with no division to guard: a guarded one keeps the loop scalar). The same clones as
+// rank_into: every operation here (sqrt, /, *, +, -, compares) is correctly rounded in IEEE
+// arithmetic at any vector width and the build forbids fused multiply-adds
+// (-ffp-contract=off), so each clone gives the same bits; the baseline's two lanes were about a
+// tenth of a 2D step on one thread.
+template <int D>
+ISPH_RANK_CLONES void kernel_of_row(const typename QuinticKernel<D>::Pairwise& kernel, Real* r2,
+                                    Index m, PairWeight* w) {
+#pragma omp simd
+    for (Index q = 0; q < m; ++q) {
+        const Real r = std::sqrt(r2[q]);
+        r2[q] = r;
+        const Real dW = kernel.derivative(r);
+        w[q].W = kernel.value(r);
+        const bool apart = r > 0;
+        w[q].dW_r = (apart ? dW : 0.0) / (apart ? r : 1.0);
+    }
 }
 
 std::span<const Index> ascending(std::span<Index> v) {
@@ -164,7 +206,7 @@ void build_neighbours(std::span<const Vec<D>> x, const QuinticKernel<D>& kernel,
     // of the scans' time
     const Real rc2 = rc * rc;
     auto is_neighbour = [&](Index i, const Vec<D>& xi, Index k) -> Index {
-        return static_cast<Index>(((xi - grid.x_sorted[k]).squaredNorm() < rc2) &
+        return static_cast<Index>((squared_distance<D>(xi.data(), grid.x_sorted[k].data()) < rc2) &
                                   (grid.sorted[k] != i));
     };
 
@@ -175,7 +217,7 @@ void build_neighbours(std::span<const Vec<D>> x, const QuinticKernel<D>& kernel,
         const Vec<D> xi = x[i];
         Index c = 0;
         cell_rows(i, [&](Index kb, Index ke) {
-            for (Index k = kb; k < ke; ++k) c += is_neighbour(i, xi, k);
+            c += count_within<D>(grid.x_sorted.data()->data(), grid.sorted.data(), kb, ke, xi.data(), i, rc2);
         });
         count[i] = c;
     });
@@ -186,6 +228,7 @@ void build_neighbours(std::span<const Vec<D>> x, const QuinticKernel<D>& kernel,
     nbrs.x.assign(x.begin(), x.end());
     nbrs.closest.resize(static_cast<std::size_t>(n));
     const typename QuinticKernel<D>::Pairwise kernel_pair(kernel);
+    std::atomic<bool> miscounted{false};
     for_each_index(n, [&](Index i) {
         // the row's j ascending (a small int sort), then the kernel values in that order; every
         // candidate is written and the end advanced by is_neighbour (no branch)
@@ -200,6 +243,10 @@ void build_neighbours(std::span<const Vec<D>> x, const QuinticKernel<D>& kernel,
                 m += is_neighbour(i, xi, k);
             }
         });
+        if (m != count[i]) {  // cannot happen (the same test); a row never overruns its place
+            miscounted = true;
+            return;
+        }
         const std::span<const Index> row = ascending(std::span<Index>(js.data(), m));
         // the kernel in two loops: a gather of |r_ij|^2, then the square root and eq. (2.11)
         // over contiguous values, which the compiler vectorises (the same IEEE operations on
@@ -212,21 +259,13 @@ void build_neighbours(std::span<const Vec<D>> x, const QuinticKernel<D>& kernel,
         const Index k0 = nbrs.offset[i];
         Index* const j_out = nbrs.j.data() + k0;
         PairWeight* const w_out = nbrs.w.data() + k0;
-#pragma omp simd
-        for (Index q = 0; q < m; ++q) {
-            const Real r = std::sqrt(rr[q]);
-            rr[q] = r;
-            const Real dW = kernel_pair.derivative(r);
-            j_out[q] = jr[q];
-            w_out[q].W = kernel_pair.value(r);
-            // dW / r, 0 at r = 0, with no division to guard (a guarded one keeps the loop scalar)
-            const bool apart = r > 0;
-            w_out[q].dW_r = (apart ? dW : 0.0) / (apart ? r : 1.0);
-        }
+        std::copy(jr, jr + m, j_out);
+        kernel_of_row<D>(kernel_pair, rr, m, w_out);
         Real closest = std::numeric_limits<Real>::infinity();
         for (Index q = 0; q < m; ++q) closest = std::min(closest, rr[q]);
         nbrs.closest[i] = closest;
     });
+    if (miscounted) throw std::logic_error("neighbour search: the fill found other pairs than the count");
 }
 
 template void build_neighbours<2>(std::span<const Vec<2>>, const QuinticKernel<2>&, CellGrid<2>&,
