@@ -46,13 +46,15 @@ void assemble_pressure_poisson(const Params<D>& prm, const PpeInputs<D>& in, Ppe
     CsrMatrix& A = sys.A;
     A.rows = rows;
     A.row_ptr.assign(static_cast<std::size_t>(rows) + 1, 0);
-    for (Index r = 0; r < rows; ++r) {
+    // each row's size (a pass over every pair: in parallel), then the offsets in row order
+    for_each_index(rows, [&](Index r) {
         const Index i = sys.particle_of_row[r];
         Index c = 1;  // diagonal
         for (Index k = nb.begin(i); k < nb.end(i); ++k)
             c += sys.row_of_particle[nb.j[k]] >= 0 && !hidden_pair<D>(pa, in.dry, i, nb.j[k]);
-        A.row_ptr[r + 1] = A.row_ptr[r] + c;
-    }
+        A.row_ptr[r + 1] = c;
+    });
+    for (Index r = 0; r < rows; ++r) A.row_ptr[r + 1] += A.row_ptr[r];
     resize_for_overwrite(A.col, static_cast<std::size_t>(A.row_ptr[rows]));
     resize_for_overwrite(A.val, A.col.size());
     sys.b.resize(static_cast<std::size_t>(rows));
