@@ -4,17 +4,13 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "parallel.hpp"
+
 namespace isph {
 
 namespace {
 // Below this many rows a level's loops run on one thread: waking the team costs more than them.
 constexpr Index kParallelRows = 8192;
-
-template <class F>
-void for_rows(Index n, F&& f) {
-#pragma omp parallel for schedule(static) if (n >= kParallelRows)
-    for (Index i = 0; i < n; ++i) f(i);
-}
 
 CsrMatrix transpose(const CsrMatrix& P, Index cols) {
     CsrMatrix R;
@@ -132,26 +128,26 @@ void MultigridCycle::cycle(std::size_t l, const Real* b, Real* x) {
         return;
     }
     smooth_from_zero(L, b, x);
-    for_rows(n, [&](Index i) {
+    for_each_row(n, [&](Index i) {
         Real s = b[i];
         for (Index k = L.A.row_ptr[i]; k < L.A.row_ptr[i + 1]; ++k) s -= L.A.val[k] * x[L.A.col[k]];
         L.res[i] = s;
-    });
+    }, kParallelRows);
     Level& C = levels_[l + 1];
-    for_rows(C.A.rows, [&](Index c) {
+    for_each_row(C.A.rows, [&](Index c) {
         Real s = 0;
         for (Index k = L.R.row_ptr[c]; k < L.R.row_ptr[c + 1]; ++k) s += L.R.val[k] * L.res[L.R.col[k]];
         C.b[c] = s;
-    });
+    }, kParallelRows);
     cycle(l + 1, C.b.data(), C.x.data());
     // the coarse correction, and with it the iterate the backward sweep starts from
     const bool snapshot = L.block.size() > 2;
-    for_rows(n, [&](Index i) {
+    for_each_row(n, [&](Index i) {
         Real s = 0;
         for (Index k = L.P.row_ptr[i]; k < L.P.row_ptr[i + 1]; ++k) s += L.P.val[k] * C.x[L.P.col[k]];
         x[i] += s;
         if (snapshot) L.x_old[i] = x[i];
-    });
+    }, kParallelRows);
     smooth_backward(L, b, x);
 }
 

@@ -28,9 +28,11 @@ void for_each_index(Index n, F&& f) {
 
 /// A loop whose elements cost alike (a matrix's rows): fixed halves, each thread the same part
 /// from call to call, which keeps its part of the vectors in its own cache.
+/// Below `min_parallel` rows the loop runs on one thread (a small multigrid level, where waking
+/// the team costs more than the rows).
 template <class F>
-void for_each_row(Index n, F&& f) {
-#pragma omp parallel for schedule(static)
+void for_each_row(Index n, F&& f, Index min_parallel = 0) {
+#pragma omp parallel for schedule(static) if (n >= min_parallel)
     for (Index i = 0; i < n; ++i) f(i);
 }
 

@@ -60,9 +60,16 @@ TEST(CsrMatrix, ProductHasTheBitsOfEachRowSummedInColumnOrder) {
         for (int threads : {1, 2}) {
             const int saved = omp_get_max_threads();
             omp_set_num_threads(threads);
+            int team = 0;  // the pass for two threads must have had them (OMP_THREAD_LIMIT=1 would not)
+#pragma omp parallel
+            {
+#pragma omp single
+                team = omp_get_num_threads();
+            }
             std::vector<Real> y(static_cast<std::size_t>(rows), -1.0);
             A.multiply(x, y);
             omp_set_num_threads(saved);
+            ASSERT_EQ(team, threads) << "the product could not be run on " << threads << " threads";
             EXPECT_EQ(0, std::memcmp(y.data(), want.data(), y.size() * sizeof(Real)))
                 << rows << " rows, " << threads << " threads";
         }
