@@ -47,7 +47,7 @@ Real position_divergence(Index i, const NeighbourList<D>& nb, Real V) {
 /// every B is the same arithmetic. It accumulates in place, as the loops did before: a returned
 /// matrix, subtracted, measured slower in the density stage (where kernel_moment runs).
 template <int D>
-void add_kernel_moment_pair(Mat<D>& B, const Pair<D>& q, Real V) {
+[[gnu::always_inline]] inline void add_kernel_moment_pair(Mat<D>& B, const Pair<D>& q, Real V) {
     B.noalias() -= (q.r_ij * (V * q.dW_r)) * q.r_ij.transpose();
 }
 
