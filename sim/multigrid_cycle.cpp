@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <stdexcept>
+#include <string>
 
 #include "parallel.hpp"
 
@@ -40,6 +42,12 @@ void MultigridCycle::setup(MultigridHierarchy h) {
         Level& L = levels_[l];
         L.A = std::move(h.A[l]);
         const Index n = L.A.rows;
+        // the pre-smoothing stops each row at its diagonal (smooth_from_zero): columns ascending
+        for (Index i = 0; i < n; ++i)
+            for (Index k = L.A.row_ptr[i] + 1; k < L.A.row_ptr[i + 1]; ++k)
+                if (L.A.col[k] <= L.A.col[k - 1])
+                    throw std::invalid_argument("multigrid: level " + std::to_string(l) + ", row " +
+                                                std::to_string(i) + ": columns not ascending");
         if (l + 1 < h.A.size()) {
             L.P = std::move(h.P[l]);
             if (L.P.rows != n) throw std::invalid_argument("multigrid: P does not match its level");
@@ -152,8 +160,12 @@ void MultigridCycle::cycle(std::size_t l, const Real* b, Real* x) {
 }
 
 void MultigridCycle::apply(std::span<const Real> r, std::span<Real> z) {
+    if (levels_.empty()) throw std::logic_error("multigrid: apply() before setup()");
     if (r.size() != static_cast<std::size_t>(rows()) || z.size() != r.size())
         throw std::invalid_argument("multigrid: r and z must have the hierarchy's rows");
+    const std::less<const Real*> before;  // a total order, also for unrelated arrays
+    if (before(r.data(), z.data() + z.size()) && before(z.data(), r.data() + r.size()))
+        throw std::invalid_argument("multigrid: r and z must not overlap (the cycle reads r after writing z)");
     cycle(0, r.data(), z.data());
 }
 

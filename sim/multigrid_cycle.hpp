@@ -15,6 +15,7 @@ namespace isph {
 
 /// Operators of an AMG hierarchy: A[0] the finest, A.back() the coarsest; P[l] interpolates
 /// level l+1 to level l (A[l].rows x A[l+1].rows). Restriction is P^T (Galerkin: A[l+1] = P^T A P).
+/// Each row of each A must have its columns ascending (setup() checks).
 struct MultigridHierarchy {
     std::vector<CsrMatrix> A;
     std::vector<CsrMatrix> P;
@@ -31,7 +32,8 @@ public:
     /// (The coarsest level's small dense factor stays until the next setup replaces it.)
     void clear() { levels_.clear(); }
     /// z = M^-1 r: one V-cycle from a zero guess, forward sweeps on the way down and backward
-    /// ones on the way up, so M^-1 is symmetric positive definite (a CG preconditioner).
+    /// ones on the way up, so M^-1 is symmetric positive definite (a CG preconditioner). r and z
+    /// must not overlap: the finest level works in them directly.
     void apply(std::span<const Real> r, std::span<Real> z);
 
     Index rows() const { return levels_.empty() ? 0 : levels_.front().A.rows; }

@@ -30,11 +30,11 @@ constexpr Index kRankMax = 128;
 // search 22% faster. Compiled for AVX-512, AVX2 and the baseline, the CPU's choice made at load
 // time: integer compares, so the same ranks on each.
 #if defined(__x86_64__) && defined(__GNUC__) && defined(__gnu_linux__)  // needs ifunc
-#define ISPH_RANK_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
+#define ISPH_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
 #else
-#define ISPH_RANK_CLONES
+#define ISPH_CLONES
 #endif
-ISPH_RANK_CLONES void rank_into(
+ISPH_CLONES void rank_into(
     const Index* v, Index m, Index padded, Index* rank, Index* out) {
     for (Index b = 0; b < padded; b += kRankPad) {
         Index acc[kRankPad] = {};  // one block's counts, a vector register's worth
@@ -78,6 +78,9 @@ std::span<const Index> radix_ascending(std::span<Index> v) {
 // not counted: the search's first pass, over about twice the neighbours. Cloned like rank_into;
 // the fill pass tests the same squared_distance, so the two agree at every vector width (and
 // the fill checks that they do before it writes a row).
+// |a - b|^2 of two points given as D contiguous coordinates (as Vec<D> holds them), summed
+// ((d0^2 + d1^2) + d2^2) by every caller, whatever Eigen would do with a Vec
+static_assert(sizeof(Vec<2>) == 2 * sizeof(Real) && sizeof(Vec<3>) == 3 * sizeof(Real));
 template <int D>
 inline Real squared_distance(const Real* a, const Real* b) {
     Real d2 = (a[0] - b[0]) * (a[0] - b[0]);
@@ -86,7 +89,7 @@ inline Real squared_distance(const Real* a, const Real* b) {
 }
 
 template <int D>
-ISPH_RANK_CLONES Index count_within(const Real* xs, const Index* ids, Index kb, Index ke,
+ISPH_CLONES Index count_within(const Real* xs, const Index* ids, Index kb, Index ke,
                                     const Real* xi, Index i, Real rc2) {
     Index c = 0;
 #pragma omp simd reduction(+ : c)
@@ -102,7 +105,7 @@ ISPH_RANK_CLONES Index count_within(const Real* xs, const Index* ids, Index kb, 
 // (-ffp-contract=off), so each clone gives the same bits; the baseline's two lanes were about a
 // tenth of a 2D step on one thread.
 template <int D>
-ISPH_RANK_CLONES void kernel_of_row(const typename QuinticKernel<D>::Pairwise& kernel, Real* r2,
+ISPH_CLONES void kernel_of_row(const typename QuinticKernel<D>::Pairwise& kernel, Real* r2,
                                     Index m, PairWeight* w) {
 #pragma omp simd
     for (Index q = 0; q < m; ++q) {
@@ -255,7 +258,7 @@ void build_neighbours(std::span<const Vec<D>> x, const QuinticKernel<D>& kernel,
         if (r2.size() < static_cast<std::size_t>(m)) r2.resize(2 * static_cast<std::size_t>(m));
         Real* const rr = r2.data();
         const Index* const jr = row.data();
-        for (Index q = 0; q < m; ++q) rr[q] = (xi - x[jr[q]]).squaredNorm();
+        for (Index q = 0; q < m; ++q) rr[q] = squared_distance<D>(xi.data(), x[jr[q]].data());
         const Index k0 = nbrs.offset[i];
         Index* const j_out = nbrs.j.data() + k0;
         PairWeight* const w_out = nbrs.w.data() + k0;

@@ -256,28 +256,49 @@ TEST(MultigridCycle, ShortcutsKeepTheBitsOfTheTextbookCycle) {
         }
         h.P.push_back(P);
         scale *= 0.5;
-        h.A.push_back(tridiagonal(nc, -scale, 2.0 * scale));  // P^T A P
+        h.A.push_back(tridiagonal(nc, -scale, 2.0 * scale));
         n = nc;
     }
     ASSERT_GE(h.A.front().rows, 2 * MultigridCycle::kBlockRows);
     ReferenceCycle ref(h);
     MultigridCycle mg;
     mg.setup(h);
-    const std::vector<Real> r = wave(h.A.front().rows, 0.37);
-    const std::vector<Real> expected = ref.cycle(0, r);
-    Real moved = 0;
-    for (Real v : expected) moved = std::max(moved, std::abs(v));
-    ASSERT_GT(moved, 1.0);  // the comparison below compares something
+    // a wave, and a right-hand side of -0 (the PPE's b = -(...) is -0 where its terms vanish),
+    // whose result's zeros must have the textbook cycle's signs too
+    const std::vector<Real> r0 = wave(h.A.front().rows, 0.37);
+    const std::vector<Real> r1(r0.size(), -0.0);
     const int saved = omp_get_max_threads();
-    for (int threads : {1, 2}) {
-        omp_set_num_threads(threads);
-        std::vector<Real> z(r.size(), -7.0);  // whatever the caller's z holds
-        mg.apply(r, z);
-        EXPECT_EQ(0, std::memcmp(z.data(), expected.data(), z.size() * sizeof(Real))) << threads << " threads";
+    for (const std::vector<Real>* rp : {&r0, &r1}) {
+        const std::vector<Real>& r = *rp;
+        const std::vector<Real> expected = ref.cycle(0, r);
+        Real moved = 0;
+        for (Real v : expected) moved = std::max(moved, std::abs(v));
+        if (rp == &r0) {
+            ASSERT_GT(moved, 1.0);  // the comparison below compares something
+        }
+        for (int threads : {1, 2}) {
+            omp_set_num_threads(threads);
+            int team = 0;  // the blocks must really have been shared out
+#pragma omp parallel
+            {
+#pragma omp single
+                team = omp_get_num_threads();
+            }
+            std::vector<Real> z(r.size(), -7.0);  // whatever the caller's z holds
+            mg.apply(r, z);
+            omp_set_num_threads(saved);
+            ASSERT_EQ(team, threads);
+            EXPECT_EQ(0, std::memcmp(z.data(), expected.data(), z.size() * sizeof(Real)))
+                << threads << " threads, " << (rp == &r0 ? "the wave" : "-0");
+        }
     }
-    omp_set_num_threads(saved);
-    std::vector<Real> short_z(r.size() - 1);
-    EXPECT_THROW(mg.apply(r, short_z), std::invalid_argument);
+    std::vector<Real> short_z(r0.size() - 1);
+    EXPECT_THROW(mg.apply(r0, short_z), std::invalid_argument);
+    std::vector<Real> both = r0;  // r and z in one array: the cycle would read what it wrote
+    EXPECT_THROW(mg.apply(both, both), std::invalid_argument);
+    MultigridCycle unset;
+    std::vector<Real> none;
+    EXPECT_THROW(unset.apply(none, none), std::logic_error);
 }
 
 }  // namespace
