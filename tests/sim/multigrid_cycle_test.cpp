@@ -74,17 +74,11 @@ CsrMatrix tridiagonal(Index n, double off, double diag) {
     return A;
 }
 
-// A two-grid cycle on the 1D Poisson matrix tridiag(-1, 2, -1) with linear interpolation
-// (Galerkin coarse matrix, solved exactly), one Gauss-Seidel sweep before and one after: as a
-// stationary iteration x <- x + M^-1 (b - A x) it reduces the error by the smoothing factor of
-// Gauss-Seidel on this matrix, 1/sqrt(5) = 0.447 a sweep, to the power of the sweeps: 0.2 a
-// cycle (measured: 0.18). Bound 0.22. A wrong restriction or interpolation leaves at best the
-// smoother's 0.447.
-TEST(MultigridCycle, TwoGridConvergenceFactorOfOneDimensionalPoisson) {
-    const Index nc = 255, n = 2 * nc + 1;
-    MultigridHierarchy h;
-    const CsrMatrix A = tridiagonal(n, -1.0, 2.0);
-    CsrMatrix P;  // fine 2c+1 is coarse c; fine 2c sits halfway between coarse c-1 and c
+// linear interpolation from nc coarse points to the 2 nc + 1 fine ones: fine 2c+1 is coarse c,
+// fine 2c sits halfway between coarse c-1 and c
+CsrMatrix linear_interpolation(Index nc) {
+    const Index n = 2 * nc + 1;
+    CsrMatrix P;
     P.rows = n;
     P.row_ptr.push_back(0);
     for (Index i = 0; i < n; ++i) {
@@ -95,6 +89,20 @@ TEST(MultigridCycle, TwoGridConvergenceFactorOfOneDimensionalPoisson) {
         }
         P.row_ptr.push_back(static_cast<Index>(P.col.size()));
     }
+    return P;
+}
+
+// A two-grid cycle on the 1D Poisson matrix tridiag(-1, 2, -1) with linear interpolation
+// (Galerkin coarse matrix, solved exactly), one Gauss-Seidel sweep before and one after: as a
+// stationary iteration x <- x + M^-1 (b - A x) it reduces the error by the smoothing factor of
+// Gauss-Seidel on this matrix, 1/sqrt(5) = 0.447 a sweep, to the power of the sweeps: 0.2 a
+// cycle (measured: 0.18). Bound 0.22. A wrong restriction or interpolation leaves at best the
+// smoother's 0.447.
+TEST(MultigridCycle, TwoGridConvergenceFactorOfOneDimensionalPoisson) {
+    const Index nc = 255, n = 2 * nc + 1;
+    MultigridHierarchy h;
+    const CsrMatrix A = tridiagonal(n, -1.0, 2.0);
+    const CsrMatrix P = linear_interpolation(nc);
     h.A = {A, tridiagonal(nc, -0.5, 1.0)};  // P^T A P
     h.P = {P};
     MultigridCycle mg;
@@ -243,18 +251,7 @@ TEST(MultigridCycle, ShortcutsKeepTheBitsOfTheTextbookCycle) {
     Real scale = 1.0;
     while (n > 31) {
         const Index nc = (n - 1) / 2;
-        CsrMatrix P;
-        P.rows = n;
-        P.row_ptr.push_back(0);
-        for (Index i = 0; i < n; ++i) {
-            if (i % 2 == 1) { P.col.push_back(i / 2); P.val.push_back(1.0); }
-            else {
-                if (i / 2 - 1 >= 0) { P.col.push_back(i / 2 - 1); P.val.push_back(0.5); }
-                if (i / 2 < nc) { P.col.push_back(i / 2); P.val.push_back(0.5); }
-            }
-            P.row_ptr.push_back(static_cast<Index>(P.col.size()));
-        }
-        h.P.push_back(P);
+        h.P.push_back(linear_interpolation(nc));
         scale *= 0.5;
         h.A.push_back(tridiagonal(nc, -scale, 2.0 * scale));
         n = nc;
