@@ -74,10 +74,6 @@ std::span<const Index> radix_ascending(std::span<Index> v) {
     return {a, m};
 }
 
-// How many of the candidates xs[kb, ke) (ids[kb, ke)) lie within the support of xi, i itself
-// not counted: the search's first pass, over about twice the neighbours. Cloned like rank_into;
-// the fill pass tests the same squared_distance, so the two agree at every vector width (and
-// the fill checks that they do before it writes a row).
 // |a - b|^2 of two points given as D contiguous coordinates (as Vec<D> holds them), summed
 // ((d0^2 + d1^2) + d2^2) by every caller, whatever Eigen would do with a Vec
 static_assert(sizeof(Vec<2>) == 2 * sizeof(Real) && sizeof(Vec<3>) == 3 * sizeof(Real));
@@ -88,9 +84,13 @@ inline Real squared_distance(const Real* a, const Real* b) {
     return d2;
 }
 
+// How many of the candidates xs[kb, ke) (ids[kb, ke)) lie within the support of xi, i itself
+// not counted: the search's first pass, over about twice the neighbours. Cloned like rank_into;
+// the fill pass tests the same squared_distance, so the two agree at every vector width (and
+// the fill checks that they do before it writes a row).
 template <int D>
 ISPH_CLONES Index count_within(const Real* xs, const Index* ids, Index kb, Index ke,
-                                    const Real* xi, Index i, Real rc2) {
+                               const Real* xi, Index i, Real rc2) {
     Index c = 0;
 #pragma omp simd reduction(+ : c)
     for (Index k = kb; k < ke; ++k)
@@ -106,7 +106,7 @@ ISPH_CLONES Index count_within(const Real* xs, const Index* ids, Index kb, Index
 // tenth of a 2D step on one thread.
 template <int D>
 ISPH_CLONES void kernel_of_row(const typename QuinticKernel<D>::Pairwise& kernel, Real* r2,
-                                    Index m, PairWeight* w) {
+                               Index m, PairWeight* w) {
 #pragma omp simd
     for (Index q = 0; q < m; ++q) {
         const Real r = std::sqrt(r2[q]);
