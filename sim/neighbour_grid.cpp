@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "array_growth.hpp"
+#include "candidate_scan.hpp"
 #include "parallel.hpp"
 
 namespace isph {
@@ -74,19 +75,9 @@ std::span<const Index> radix_ascending(std::span<Index> v) {
     return {a, m};
 }
 
-// |a - b|^2 of two points given as D contiguous coordinates (as Vec<D> holds them), summed
-// ((d0^2 + d1^2) + d2^2) by every caller, whatever Eigen would do with a Vec
-static_assert(sizeof(Vec<2>) == 2 * sizeof(Real) && sizeof(Vec<3>) == 3 * sizeof(Real));
-template <int D>
-inline Real squared_distance(const Real* a, const Real* b) {
-    Real d2 = (a[0] - b[0]) * (a[0] - b[0]);
-    for (int d = 1; d < D; ++d) d2 += (a[d] - b[d]) * (a[d] - b[d]);
-    return d2;
-}
-
 // How many of the candidates xs[kb, ke) (ids[kb, ke)) lie within the support of xi, i itself
 // not counted: the search's first pass, over about twice the neighbours. Cloned like rank_into;
-// the fill pass tests the same squared_distance, so the two agree at every vector width (and
+// the fill (scan_candidates) tests the same squared_distance, so the two agree at every vector width (and
 // the fill checks that they do before it writes a row).
 template <int D>
 ISPH_CLONES Index count_within(const Real* xs, const Index* ids, Index kb, Index ke,
@@ -204,14 +195,7 @@ void build_neighbours(std::span<const Vec<D>> x, const QuinticKernel<D>& kernel,
                 for (c[1] = lo_c[1]; c[1] <= hi_c[1]; ++c[1]) one(c);
         }
     };
-    // whether candidate k (of grid.sorted) is a neighbour of i. Used as a 0/1 count, never as a
-    // branch: about half the candidates pass, at random, and the mispredicted branch was most
-    // of the scans' time
     const Real rc2 = rc * rc;
-    auto is_neighbour = [&](Index i, const Vec<D>& xi, Index k) -> Index {
-        return static_cast<Index>((squared_distance<D>(xi.data(), grid.x_sorted[k].data()) < rc2) &
-                                  (grid.sorted[k] != i));
-    };
 
     // pass 1 counts, pass 2 fills each row in place (no per-thread copy of the list: the pair
     // list is the largest array of a run, so it exists once)
@@ -233,18 +217,17 @@ void build_neighbours(std::span<const Vec<D>> x, const QuinticKernel<D>& kernel,
     const typename QuinticKernel<D>::Pairwise kernel_pair(kernel);
     std::atomic<bool> miscounted{false};
     for_each_index(n, [&](Index i) {
-        // the row's j ascending (a small int sort), then the kernel values in that order; every
-        // candidate is written and the end advanced by is_neighbour (no branch)
+        // the row's candidates within reach (scan_candidates, in grid order), its j ascending (a
+        // small int sort), then the kernel values in that order
         thread_local std::vector<Index> js;
         const Vec<D> xi = x[i];
         Index m = 0;
         cell_rows(i, [&](Index kb, Index ke) {
-            if (js.size() < static_cast<std::size_t>(m + ke - kb) + kRankPad)
-                js.resize(2 * static_cast<std::size_t>(m + ke - kb) + kRankPad);
-            for (Index k = kb; k < ke; ++k) {
-                js[m] = grid.sorted[k];
-                m += is_neighbour(i, xi, k);
-            }
+            const std::size_t room = static_cast<std::size_t>(m + ke - kb) +
+                                     std::max(kRankPad, static_cast<std::size_t>(kScanPad));
+            if (js.size() < room) js.resize(2 * room);
+            m += scan_candidates<D>(grid.x_sorted.data()->data(), grid.sorted.data(), kb, ke,
+                                    xi.data(), i, rc2, js.data() + m);
         });
         if (m != count[i]) {  // cannot happen (the same test); a row never overruns its place
             miscounted = true;
