@@ -4,6 +4,7 @@
 #include <array>
 #include <atomic>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <stdexcept>
 
@@ -51,25 +52,32 @@ ISPH_CLONES void rank_into(
 }
 
 // longer rows (3D, about 250; counting ranks would take m^2 compares): a least-significant-digit
-// radix sort by bytes, as many bytes as the largest index has; no comparisons to mispredict
+// radix sort by bytes, as many as the span of the row's indices has; no comparisons to mispredict
 std::span<const Index> radix_ascending(std::span<Index> v) {
     thread_local std::vector<Index> tmp;
     const std::size_t m = v.size();
     if (tmp.size() < m) tmp.resize(2 * m);
-    Index top = 0;
-    for (const Index x : v) top = std::max(top, x);
+    // the digits of x - lo: a row's indices span less than the largest index (a fluid row far
+    // from the walls, a few layers of the lattice), so often one byte fewer
+    Index lo = v[0], hi = v[0];
+    for (const Index x : v) {
+        lo = std::min(lo, x);
+        hi = std::max(hi, x);
+    }
+    const auto span = static_cast<std::uint32_t>(hi - lo);
     Index* a = v.data();
     Index* b = tmp.data();
-    for (int shift = 0; shift < 32 && (shift == 0 || (top >> shift) > 0); shift += 8) {
+    for (int shift = 0; shift < 32 && (shift == 0 || (span >> shift) > 0); shift += 8) {
         std::array<Index, 256> count{};
-        for (std::size_t q = 0; q < m; ++q) ++count[(a[q] >> shift) & 255];
+        auto digit = [&](Index x) { return (static_cast<std::uint32_t>(x - lo) >> shift) & 255; };
+        for (std::size_t q = 0; q < m; ++q) ++count[digit(a[q])];
         Index sum = 0;
         for (Index& c : count) {
             const Index here = c;
             c = sum;
             sum += here;
         }
-        for (std::size_t q = 0; q < m; ++q) b[count[(a[q] >> shift) & 255]++] = a[q];
+        for (std::size_t q = 0; q < m; ++q) b[count[digit(a[q])]++] = a[q];
         std::swap(a, b);
     }
     return {a, m};

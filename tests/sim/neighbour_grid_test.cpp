@@ -120,35 +120,41 @@ TEST(NeighbourGrid, PairsAtTheSupportsEdgeAreKeptInEveryDirection) {
     expect_matches_brute_force<3>(shells_at_the_support<3>(k3.support(), d0, 1000), k3, false);
 }
 
-// 3D rows (over 128) are sorted by bytes, as many as the largest index has. A clump of 344
-// particles (one pair coincident) behind 65400 particles alone on a line has indices on both
-// sides of 65536, so its rows are in order only once the third byte is sorted too: ascending
-// and complete, still.
+// 3D rows (over 128) are sorted by bytes, as many as the span of their indices has. A clump of
+// 344 particles (one pair coincident), half of it before and half behind 65400 particles alone
+// on a line, has rows whose indices span more than 65536, so they are in order only once the
+// third byte is sorted too: ascending and complete, still.
 TEST(NeighbourGrid, RowsOfLargeIndicesComeOutAscending) {
     const Real d0 = 0.01;
     const QuinticKernel<3> k{1.3 * d0};
     const Real rc = k.support();
-    std::vector<Vec<3>> x;
+    const std::vector<Vec<3>> clump = jittered_cloud<3>(7, d0, 13);
+    const Index half = static_cast<Index>(clump.size()) / 2;
     const Index alone = 65400;
+    std::vector<Vec<3>> x(clump.begin(), clump.begin() + half);
     // 1.1 rc apart: out of each other's support and the clump's, on a grid of few cells
     for (Index i = 0; i < alone; ++i) x.push_back(Vec<3>(-1.1 * rc * (i + 1), 0, 0));
-    const std::vector<Vec<3>> clump = jittered_cloud<3>(7, d0, 13);
-    x.insert(x.end(), clump.begin(), clump.end());
+    x.insert(x.end(), clump.begin() + half, clump.end());
     CellGrid<3> grid;
     NeighbourList<3> nb;
     build_neighbours<3>(x, k, grid, nb);
     const Index n = static_cast<Index>(x.size());
-    std::size_t longest = 0;
-    for (Index i = 0; i < alone; i += 997) EXPECT_EQ(nb.end(i), nb.begin(i)) << "row " << i;
-    for (Index i = alone; i < n; ++i) {
+    std::vector<Index> in_clump;
+    for (Index i = 0; i < n; ++i)
+        if (i < half || i >= half + alone) in_clump.push_back(i);
+    for (Index i = half; i < half + alone; i += 997) EXPECT_EQ(nb.end(i), nb.begin(i)) << "row " << i;
+    std::size_t longest = 0, spanning = 0;
+    for (const Index i : in_clump) {
         std::vector<Index> want;
-        for (Index j = alone; j < n; ++j)
+        for (const Index j : in_clump)
             if (j != i && (x[i] - x[j]).squaredNorm() < rc * rc) want.push_back(j);
         const std::vector<Index> got(nb.j.begin() + nb.begin(i), nb.j.begin() + nb.end(i));
         ASSERT_EQ(got, want) << "row " << i;
         longest = std::max(longest, got.size());
+        spanning += got.size() > 128 && got.back() - got.front() >= 65536;
     }
     EXPECT_GT(longest, 128u);  // the radix path ran
+    EXPECT_GT(spanning, 100u);  // on rows that need the third byte
 }
 
 TEST(NeighbourGrid, IsolatedParticlesHaveEmptyRows) {
