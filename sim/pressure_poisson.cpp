@@ -62,6 +62,7 @@ void assemble_pressure_poisson(const Params<D>& prm, const PpeInputs<D>& in, Ppe
     for_each_index(rows, [&](Index r) {
         const Index i = sys.particle_of_row[r];
         const Real rho_i = pa.rho_ref[i];
+        const Real two_over_2rho_i = 2.0 / (rho_i + rho_i);  // the pairs of one density
         // source of eq. (2.3), per unit density
         Real b = -(in.div_u[i] / dt + prm.alpha * (rho_i - in.rho[i]) / (rho_i * dt * dt));
         Real diag = 0;
@@ -85,7 +86,9 @@ void assemble_pressure_poisson(const Params<D>& prm, const PpeInputs<D>& in, Ppe
             const Real r2 = q.r_ij.squaredNorm();
             const Real K = rho_j != rho_i && hydrostatic_pair(prm, pa, i, j)
                                ? sph::laplacian_weight_harmonic(V, rho_i, rho_j, r2, q.dW_r, eta2)
-                               : sph::laplacian_weight(V, rho_i, rho_j, r2, q.dW_r, eta2);  // (2.16)
+                               : sph::laplacian_weight_of(V, rho_j == rho_i ? two_over_2rho_i
+                                                                             : 2.0 / (rho_i + rho_j),
+                                                          r2, q.dW_r, eta2);  // (2.16)
             c -= K * q.r_ij;
             if (wall_j && mirror) {
                 // mirror value P_w = P_i + dP: the pair is known, it goes to the right-hand side

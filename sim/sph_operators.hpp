@@ -119,8 +119,11 @@ Vec<D> viscous_laplacian_body(Index i, const NeighbourList<D>& nb, Real V, Real 
 /// Laplacian weight of eq. (2.16) for div(1/rho grad P): lap_i = sum_j K_ij (P_j - P_i), with
 /// K_ij = 2 V_j (2 / (rho_i + rho_j)) |dW/dr| r / (r^2 + eta^2) > 0, symmetric in i, j; taken
 /// as |dW/dr / r| r^2 / (r^2 + eta^2), from the pair's r^2 and dW_r (no square root).
+inline Real laplacian_weight_of(Real V, Real two_over_rho_sum, Real r2, Real dW_r, Real eta2) {
+    return 2.0 * V * two_over_rho_sum * (-dW_r) * r2 / (r2 + eta2);
+}
 inline Real laplacian_weight(Real V, Real rho_i, Real rho_j, Real r2, Real dW_r, Real eta2) {
-    return 2.0 * V * (2.0 / (rho_i + rho_j)) * (-dW_r) * r2 / (r2 + eta2);
+    return laplacian_weight_of(V, 2.0 / (rho_i + rho_j), r2, dW_r, eta2);
 }
 
 /// The same with the pair's 1/rho the mean of 1/rho_i and 1/rho_j: consistent where grad P is
