@@ -133,15 +133,18 @@ template <int D>
 void particle_geometry(const Params<D>& prm, const Particles<D>& pa, StepWorkspace<D>& ws) {
     const Index n = static_cast<Index>(pa.size());
     const Real W0 = prm.kernel.W(0);
-    for_each_index(n, [&](Index i) {
-        // eq. (2.8) in number-density form, rho_i = rho_ref_i sum_j V W_ij: the same for one
-        // fluid, and not smeared across a body's surface (Hu & Adams 2006, multiphase SPH)
-        ws.rho[i] = pa.rho_ref[i] * sph::number_density<D>(i, ws.nbrs, prm.volume, W0);
-        ws.div_r[i] = sph::position_divergence<D>(i, ws.nbrs, prm.volume);
-        ws.L[i] = prm.gradient == GradientForm::CorrectedDifference
-                      ? sph::gradient_correction<D>(sph::kernel_moment<D>(i, ws.nbrs, prm.volume))
-                      : Mat<D>::Identity();
-    });
+    auto each = [&]<bool corrected>() {
+        for_each_index(n, [&](Index i) {
+            const sph::RowGeometry<D> g = sph::row_geometry<D, corrected>(i, ws.nbrs, prm.volume, W0);
+            // eq. (2.8) in number-density form, rho_i = rho_ref_i sum_j V W_ij: the same for one
+            // fluid, and not smeared across a body's surface (Hu & Adams 2006, multiphase SPH)
+            ws.rho[i] = pa.rho_ref[i] * g.number_density;
+            ws.div_r[i] = g.div_r;
+            ws.L[i] = corrected ? sph::gradient_correction<D>(g.B) : Mat<D>::Identity();
+        });
+    };
+    if (prm.gradient == GradientForm::CorrectedDifference) each.template operator()<true>();
+    else each.template operator()<false>();
 }
 
 }  // namespace

@@ -59,6 +59,28 @@ Mat<D> kernel_moment(Index i, const NeighbourList<D>& nb, Real V) {
     return B;
 }
 
+/// What the density stage needs of a row: number_density, position_divergence and (if asked)
+/// kernel_moment, summed in one pass over the row instead of three; each sum keeps its own
+/// order and arithmetic, so each has the bits of its own function.
+template <int D>
+struct RowGeometry {
+    Real number_density;
+    Real div_r;
+    Mat<D> B;  // zero unless with_moment
+};
+template <int D, bool with_moment>
+RowGeometry<D> row_geometry(Index i, const NeighbourList<D>& nb, Real V, Real W0) {
+    Real sW = W0, sdiv = 0;
+    Mat<D> B = Mat<D>::Zero();
+    for (Index k = nb.begin(i); k < nb.end(i); ++k) {
+        const Pair<D> q = nb.pair(i, k);
+        sW += q.W;
+        sdiv -= q.r_ij.squaredNorm() * q.dW_r;
+        if constexpr (with_moment) add_kernel_moment_pair<D>(B, q, V);
+    }
+    return {V * sW, V * sdiv, B};
+}
+
 /// Gradient correction L_i = B_i^-1 (Randles & Libersky 1996; Bonet & Lok 1999). Where the
 /// support is too sparse for B to be inverted reliably (a splash), the plain kernel is used.
 template <int D>

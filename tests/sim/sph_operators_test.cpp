@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
 #include <vector>
 
 #include "neighbour_grid.hpp"
@@ -57,6 +58,44 @@ TEST(SphOperators, LatticeSumsOfKernelAndGradient) {
     // kernel moment is the identity
     const Mat<2> B = sph::kernel_moment<2>(i, L.nb, L.d0 * L.d0);
     EXPECT_NEAR((B - Mat<2>::Identity()).norm(), 0.0, 2e-3);
+}
+
+// The density stage sums number density, position divergence and the kernel moment in one
+// pass (row_geometry): each must keep the bits of its own function, on every row of a jittered
+// 2D block with a free surface and of a 3D cloud, with and without the moment.
+template <int D>
+void expect_row_geometry_has_the_bits_of_its_sums(const std::vector<Vec<D>>& x, Real d0) {
+    const QuinticKernel<D> k{1.3 * d0};
+    CellGrid<D> grid;
+    NeighbourList<D> nb;
+    build_neighbours<D>(x, k, grid, nb);
+    const Real V = D == 2 ? d0 * d0 : d0 * d0 * d0, W0 = k.W(0);
+    for (Index i = 0; i < nb.rows(); ++i) {
+        const sph::RowGeometry<D> g = sph::row_geometry<D, true>(i, nb, V, W0);
+        const sph::RowGeometry<D> h = sph::row_geometry<D, false>(i, nb, V, W0);
+        ASSERT_EQ(g.number_density, sph::number_density<D>(i, nb, V, W0)) << "row " << i;
+        ASSERT_EQ(g.div_r, sph::position_divergence<D>(i, nb, V)) << "row " << i;
+        ASSERT_EQ(g.B, sph::kernel_moment<D>(i, nb, V)) << "row " << i;
+        ASSERT_EQ(h.number_density, g.number_density);
+        ASSERT_EQ(h.div_r, g.div_r);
+        ASSERT_EQ(h.B, Mat<D>::Zero());
+    }
+}
+
+TEST(SphOperators, RowGeometryHasTheBitsOfItsThreeSums) {
+    const Real d0 = 0.01;
+    std::mt19937 gen(21);
+    std::uniform_real_distribution<Real> u(-0.3, 0.3);
+    std::vector<Vec<2>> x2;
+    for (int a = 0; a < 20; ++a)
+        for (int b = 0; b < 14; ++b) x2.emplace_back((a + 0.5 + u(gen)) * d0, (b + 0.5 + u(gen)) * d0);
+    expect_row_geometry_has_the_bits_of_its_sums<2>(x2, d0);
+    std::vector<Vec<3>> x3;
+    for (int a = 0; a < 9; ++a)
+        for (int b = 0; b < 9; ++b)
+            for (int c = 0; c < 7; ++c)
+                x3.emplace_back((a + 0.5 + u(gen)) * d0, (b + 0.5 + u(gen)) * d0, (c + 0.5 + u(gen)) * d0);
+    expect_row_geometry_has_the_bits_of_its_sums<3>(x3, d0);
 }
 
 TEST(SphOperators, CorrectedGradientIsExactForLinearFieldAtTheFreeSurface) {
