@@ -31,14 +31,15 @@ SpMat lower_triangle(const CsrMatrix& A) {
 }
 
 // 1 / a_ii (1 where the diagonal is not positive)
+Real inverse_diagonal_of_row(const CsrMatrix& A, Index i) {
+    Real diag = 0;
+    for (Index k = A.row_ptr[i]; k < A.row_ptr[i + 1]; ++k)
+        if (A.col[k] == i) diag = A.val[k];
+    return diag > 0 ? 1.0 / diag : 1.0;
+}
 std::vector<Real> inverse_diagonal(const CsrMatrix& A) {
     std::vector<Real> inv(static_cast<std::size_t>(A.rows));
-    for_each_index(A.rows, [&](Index i) {
-        Real diag = 0;
-        for (Index k = A.row_ptr[i]; k < A.row_ptr[i + 1]; ++k)
-            if (A.col[k] == i) diag = A.val[k];
-        inv[i] = diag > 0 ? 1.0 / diag : 1.0;
-    });
+    for_each_index(A.rows, [&](Index i) { inv[i] = inverse_diagonal_of_row(A, i); });
     return inv;
 }
 
@@ -188,7 +189,9 @@ SolveReport solve_amg_pcg(const CsrMatrix& A, std::span<const Real> b, std::span
         const Index m = amg.rows();
         std::vector<Index> old_row(static_cast<std::size_t>(n));
         for_each_index(n, [&](Index r) { old_row[r] = cache.amg_row_of_particle[ids.particle_of_row[r]]; });
-        const std::vector<Real> inv_diag = inverse_diagonal(A);
+        // the diagonal preconditions only the new unknowns: their rows alone are searched for it
+        std::vector<Real> inv_diag(static_cast<std::size_t>(n));
+        for_each_index(n, [&](Index r) { inv_diag[r] = old_row[r] >= 0 ? 0.0 : inverse_diagonal_of_row(A, r); });
         std::vector<Real> r_old(static_cast<std::size_t>(m)), z_old(static_cast<std::size_t>(m));
         out = pcg(A, b, p, tolerance, max_iterations, bnorm,
                   [&](const std::vector<Real>& r, std::vector<Real>& z) {
