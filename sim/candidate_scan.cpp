@@ -33,7 +33,8 @@ ISPH_AVX512 inline __m512d squared_distances_of_8(const Real* c, int valid, cons
     for (int t = 0; t < D; ++t) {
         const int left = valid - 8 * t;
         const __mmask8 lanes = left >= 8 ? 0xFF : left <= 0 ? 0 : static_cast<__mmask8>((1u << left) - 1);
-        v[t] = _mm512_maskz_loadu_pd(lanes, c + 8 * t);
+        // no pointer formed past the run when no lane is read
+        v[t] = lanes ? _mm512_maskz_loadu_pd(lanes, c + 8 * t) : _mm512_setzero_pd();
     }
     __m512d axis[D];
     if constexpr (D == 2) {  // x0 y0 x1 y1 ... | x4 y4 ... x7 y7

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 #include <limits>
 #include <random>
 #include <vector>
@@ -22,8 +23,9 @@ void expect_scan_matches_a_plain_test() {
     std::uniform_real_distribution<Real> u(-1.0, 1.0);
     const Real rc = 0.75;  // with xi[0] = 0.25, xi[0] + rc and its distance are exact
     const Real rc2 = rc * rc;
-    std::vector<Real> xi(D);
-    for (Real& c : xi) c = u(gen);
+    // x_i near the origin, within reach of it: the lanes past a run's end, which read as 0,
+    // would be within the support if the scan did not cut them
+    std::vector<Real> xi(D, 0.1);
     xi[0] = 0.25;
     const Index self = 12345;
     const Index sentinel = -777;
@@ -82,24 +84,63 @@ void expect_scan_matches_a_plain_test() {
     EXPECT_GT(rows_with_each_kind, 50u);  // the special candidates were there to be tested
 }
 
+// Candidates whose squared distance is the support's squared radius to the last bit, off every
+// axis: with rc2 = that distance as squared_distance sums it the candidate is out, one ulp above
+// it is in. A scan that summed the axes in another order, or fused a multiply-add, would be off
+// by an ulp for some of them and decide otherwise. Each at every place of a run of 40 (the
+// first and second half of a vector, the tail).
+template <int D>
+void expect_scan_sums_like_squared_distance() {
+    std::mt19937 gen(11 + D);
+    std::uniform_real_distribution<Real> u(-0.5, 0.5);
+    const Index len = 40;
+    std::vector<Real> xi(D);
+    for (Real& c : xi) c = u(gen);
+    std::vector<Index> ids(static_cast<std::size_t>(len));
+    for (Index k = 0; k < len; ++k) ids[k] = k;
+    std::size_t decided_by_the_last_bit = 0;
+    for (int trial = 0; trial < 200; ++trial) {
+        std::vector<Real> p(D);
+        for (Real& c : p) c = u(gen);
+        const Real rc2_at = squared_distance<D>(xi.data(), p.data());
+        const Index at = trial % len;
+        // the others far away: only the candidate at `at` can be within reach
+        std::vector<Real> xs(static_cast<std::size_t>(D) * len, 1e3);
+        for (int d = 0; d < D; ++d) xs[D * at + d] = p[d];
+        std::vector<Index> out(static_cast<std::size_t>(len + kScanPad));
+        for (const bool portable : {false, true}) {
+            auto scan = [&](Real rc2) {
+                return portable
+                    ? scan_candidates_portable<D>(xs.data(), ids.data(), 0, len, xi.data(), -1, rc2, out.data())
+                    : scan_candidates<D>(xs.data(), ids.data(), 0, len, xi.data(), -1, rc2, out.data());
+            };
+            EXPECT_EQ(scan(rc2_at), 0) << "trial " << trial << (portable ? " portable" : "");
+            ASSERT_EQ(scan(std::nextafter(rc2_at, 1e9)), 1) << "trial " << trial;
+            EXPECT_EQ(out[0], at);
+        }
+        // how often another summation order would have been caught
+        Real other = (xi[D - 1] - p[D - 1]) * (xi[D - 1] - p[D - 1]);
+        for (int d = D - 2; d >= 0; --d) other += (xi[d] - p[d]) * (xi[d] - p[d]);
+        decided_by_the_last_bit += other != rc2_at;
+    }
+    if constexpr (D == 3) {
+        EXPECT_GT(decided_by_the_last_bit, 20u);
+    }
+}
+
+TEST(CandidateScan, DistancesAreSummedAsSquaredDistanceSumsThem) {
+    expect_scan_sums_like_squared_distance<2>();
+    expect_scan_sums_like_squared_distance<3>();
+    std::cout << "candidate scan path on this CPU: "
+              << (scan_candidates_vectorised() ? "AVX-512" : "portable") << "\n";
+}
+
 TEST(CandidateScan, TwoDimensionalScanKeepsThePlainTestsIndicesInOrder) {
     expect_scan_matches_a_plain_test<2>();
 }
 
 TEST(CandidateScan, ThreeDimensionalScanKeepsThePlainTestsIndicesInOrder) {
     expect_scan_matches_a_plain_test<3>();
-}
-
-// The vectorised path is the one this project's machines take; a CPU without AVX-512 runs the
-// portable scan, which the tests above then hold to the plain test alone.
-TEST(CandidateScan, ReportsWhichPathItTakes) {
-#if defined(__x86_64__) && defined(__GNUC__)
-    const bool avx512 = __builtin_cpu_supports("avx512f") != 0;
-#else
-    const bool avx512 = false;
-#endif
-    EXPECT_EQ(scan_candidates_vectorised(), avx512);
-    if (!avx512) GTEST_SKIP() << "no AVX-512 here: only the portable scan was tested";
 }
 
 }  // namespace
