@@ -63,7 +63,13 @@ struct PressureSeen {
     std::span<const Vec<D>> grad_p;
     Real dt;
     std::span<const std::uint8_t> dry;
-    Real operator()(Index i, Index j) const {
+    // the common pair (a fluid or body neighbour in view) inline; walls and hidden pairs out of
+    // line, so that the gradient's loop over pairs is not a call per pair
+    [[gnu::always_inline]] Real operator()(Index i, Index j) const {
+        if (pa.kind[j] != Kind::Wall && (dry.empty() || !hidden_pair<D>(pa, dry, i, j))) return p[j];
+        return seen_wall_or_hidden(i, j);
+    }
+    [[gnu::noinline]] Real seen_wall_or_hidden(Index i, Index j) const {
         // a dry body particle is air to the fluid (and the fluid to it): the linear extension of
         // the particle's own field, as if the neighbour were missing
         if (hidden_pair<D>(pa, dry, i, j)) return p[i] + grad_p[i].dot(pa.x[j] - pa.x[i]);
