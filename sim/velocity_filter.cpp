@@ -16,7 +16,8 @@ template <int D>
 struct ResidualSums {
     Vec<D> mean = Vec<D>::Zero();
     Mat<D> grad = Mat<D>::Zero();
-    void add(const Pair<D>& q, const Vec<D>& df) {
+    // inlined: GCC had left it a call per pair
+    [[gnu::always_inline]] void add(const Pair<D>& q, const Vec<D>& df) {
         mean += q.W * df;
         grad.noalias() += (df * q.dW_r) * q.r_ij.transpose();
     }
