@@ -101,18 +101,24 @@ bool scan_candidates_vectorised() {
 }
 
 template <int D>
+ScanCandidates<D> scan_candidates_for_this_cpu() {
+#ifdef ISPH_AVX512_SCAN
+    if (scan_candidates_vectorised()) return &scan_candidates_avx512<D>;
+#endif
+    return &scan_candidates_portable<D>;
+}
+
+template <int D>
 Index scan_candidates(const Real* xs, const Index* ids, Index kb, Index ke, const Real* xi,
                       Index i, Real rc2, Index* out) {
-#ifdef ISPH_AVX512_SCAN
-    if (scan_candidates_vectorised())
-        return scan_candidates_avx512<D>(xs, ids, kb, ke, xi, i, rc2, out);
-#endif
-    return scan_candidates_portable<D>(xs, ids, kb, ke, xi, i, rc2, out);
+    return scan_candidates_for_this_cpu<D>()(xs, ids, kb, ke, xi, i, rc2, out);
 }
 
 template Index scan_candidates<2>(const Real*, const Index*, Index, Index, const Real*, Index, Real, Index*);
 template Index scan_candidates<3>(const Real*, const Index*, Index, Index, const Real*, Index, Real, Index*);
 template Index scan_candidates_portable<2>(const Real*, const Index*, Index, Index, const Real*, Index, Real, Index*);
+template ScanCandidates<2> scan_candidates_for_this_cpu<2>();
+template ScanCandidates<3> scan_candidates_for_this_cpu<3>();
 template Index scan_candidates_portable<3>(const Real*, const Index*, Index, Index, const Real*, Index, Real, Index*);
 
 }  // namespace isph

@@ -38,4 +38,12 @@ Index scan_candidates_portable(const Real* xs, const Index* ids, Index kb, Index
 /// Whether scan_candidates takes the AVX-512 path on this CPU.
 bool scan_candidates_vectorised();
 
+/// scan_candidates's signature, and the function it runs on this CPU: a search calls it through
+/// this pointer, chosen once, rather than through the dispatch at every run of cells.
+template <int D>
+using ScanCandidates = Index (*)(const Real*, const Index*, Index, Index, const Real*, Index, Real,
+                                 Index*);
+template <int D>
+ScanCandidates<D> scan_candidates_for_this_cpu();
+
 }  // namespace isph

@@ -224,6 +224,7 @@ void build_neighbours(std::span<const Vec<D>> x, const QuinticKernel<D>& kernel,
     nbrs.closest.resize(static_cast<std::size_t>(n));
     const typename QuinticKernel<D>::Pairwise kernel_pair(kernel);
     std::atomic<bool> miscounted{false};
+    const ScanCandidates<D> scan = scan_candidates_for_this_cpu<D>();
     for_each_index(n, [&](Index i) {
         // the row's candidates within reach (scan_candidates, in grid order), its j ascending (a
         // small int sort), then the kernel values in that order
@@ -234,8 +235,8 @@ void build_neighbours(std::span<const Vec<D>> x, const QuinticKernel<D>& kernel,
             const std::size_t room = static_cast<std::size_t>(m + ke - kb) +
                                      std::max(kRankPad, static_cast<std::size_t>(kScanPad));
             if (js.size() < room) js.resize(2 * room);
-            m += scan_candidates<D>(grid.x_sorted.data()->data(), grid.sorted.data(), kb, ke,
-                                    xi.data(), i, rc2, js.data() + m);
+            m += scan(grid.x_sorted.data()->data(), grid.sorted.data(), kb, ke, xi.data(), i, rc2,
+                      js.data() + m);
         });
         if (m != count[i]) {  // cannot happen (the same test); a row never overruns its place
             miscounted = true;
