@@ -5,17 +5,44 @@
 // for the rest of the run (measured: the 25k-particle dam break column held 2.0M pairs of room
 // for 1.0M pairs from its 5th step, 1.4 KB a particle of its 5.0 KB peak).
 #include <cstddef>
+#include <memory>
+#include <new>
+#include <utility>
 #include <vector>
 
 namespace isph {
 
+/// An allocator whose resize leaves new elements of a trivial type uninitialised (default-
+/// initialised) instead of zeroing them: for arrays every element of which is written before it
+/// is read. A 3D list of 30M pairs was zeroed on one thread at the first step and at every
+/// growth (7.7% of the torpedo's first 6 steps), only to be overwritten in parallel.
+template <class T>
+struct OverwriteAllocator : std::allocator<T> {
+    template <class U>
+    struct rebind {
+        using other = OverwriteAllocator<U>;
+    };
+    OverwriteAllocator() = default;
+    template <class U>
+    OverwriteAllocator(const OverwriteAllocator<U>&) noexcept {}
+    template <class U, class... Args>
+    void construct(U* p, Args&&... args) {
+        if constexpr (sizeof...(Args) == 0) ::new (static_cast<void*>(p)) U;
+        else ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+    }
+};
+
+/// A std::vector whose growth does not zero what the caller overwrites anyway.
+template <class T>
+using OverwriteVector = std::vector<T, OverwriteAllocator<T>>;
+
 /// Resizes v to n elements whose old values are not needed (the caller overwrites all of them).
 /// Out of room, the old block is freed before the new one is taken, and the new one has 1/16
 /// to spare, so that a slowly growing count reallocates rarely and wastes at most 6%.
-template <class T>
-void resize_for_overwrite(std::vector<T>& v, std::size_t n) {
+template <class T, class A>
+void resize_for_overwrite(std::vector<T, A>& v, std::size_t n) {
     if (n > v.capacity()) {
-        std::vector<T>().swap(v);
+        std::vector<T, A>().swap(v);
         v.reserve(n + n / 16);
     }
     v.resize(n);

@@ -5,6 +5,7 @@
 #include <span>
 #include <vector>
 
+#include "array_growth.hpp"
 #include "kernel_quintic.hpp"
 #include "types.hpp"
 
@@ -32,8 +33,8 @@ struct PairWeight {
 template <int D>
 struct NeighbourList {
     std::vector<Index> offset;     // row start per particle (n+1)
-    std::vector<Index> j;          // neighbour index, ascending within a row, self excluded (nnz)
-    std::vector<PairWeight> w;     // the kernel of each pair (nnz)
+    OverwriteVector<Index> j;      // neighbour index, ascending within a row, self excluded (nnz)
+    OverwriteVector<PairWeight> w; // the kernel of each pair (nnz)
     std::vector<Vec<D>> x;         // the positions the list was built on (n): a body moved
                                    // within the step leaves its pairs' r_ij as they were
     std::vector<Real> closest;     // min |r_ij| of each row [m], inf for an empty row (n)
