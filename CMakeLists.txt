@@ -15,8 +15,15 @@ option(ISPH_SANITIZE "Build with AddressSanitizer + UBSan" OFF)
 # -ffp-contract=off: no fused multiply-add contraction, so results do not depend on how the
 # compiler schedules a loop (part of the bit-identity guarantee across thread counts).
 add_compile_options(-Wall -Wextra -ffp-contract=off -fno-math-errno)
+# -O3, not -O2: the same bits (no reassociation without -ffast-math, no contraction), and the
+# 2D column's 150 steps took 3.75-3.81 s against 3.95-3.99 s, the torpedo's first 6 steps
+# 5.11-5.15 s against 5.80-5.83 s (bench/README.md, session 22). GCC 12 then warns of
+# std::string copies it cannot prove apart (-Wrestrict, a known false positive of its -O3).
 if(CMAKE_BUILD_TYPE STREQUAL "Release")
-  add_compile_options(-O2)
+  add_compile_options(-O3)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    add_compile_options(-Wno-restrict)
+  endif()
 endif()
 if(ISPH_SANITIZE)
   # any undefined behaviour aborts (a test fails), -g1: line numbers in the reports
