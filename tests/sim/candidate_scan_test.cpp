@@ -86,8 +86,8 @@ void expect_scan_matches_a_plain_test() {
 
 // Candidates whose squared distance is the support's squared radius to the last bit, off every
 // axis: with rc2 = that distance as squared_distance sums it the candidate is out, one ulp above
-// it is in. A scan that summed the axes in another order, or fused a multiply-add, would be off
-// by an ulp for some of them and decide otherwise. Each at every place of a run of 40 (the
+// it is in. A scan that summed the 3D axes in another order would be off by an ulp for some of
+// them and decide otherwise (the test counts how many; in 2D the two orders agree). Each at every place of a run of 40 (the
 // first and second half of a vector, the tail).
 template <int D>
 void expect_scan_sums_like_squared_distance() {
