@@ -28,8 +28,10 @@ endif()
 if(ISPH_SANITIZE)
   # any undefined behaviour aborts (a test fails), -g1: line numbers in the reports
   # (-Wno-maybe-uninitialized: GCC 12 warns inside <regex> under ASan, a known false positive)
+  # -O2 (after the Release -O3, so it wins): the sanitizers check the source's behaviour, and at
+  # -O3 the instrumented build took 8.5 of CI's 18.3 minutes
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
-                      -fno-omit-frame-pointer -g1 -Wno-maybe-uninitialized)
+                      -fno-omit-frame-pointer -g1 -Wno-maybe-uninitialized -O2)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
