@@ -101,7 +101,7 @@ bool scan_candidates_vectorised() {
 }
 
 template <int D>
-ScanCandidates<D> scan_candidates_for_this_cpu() {
+ScanCandidates scan_candidates_for_this_cpu() {
 #ifdef ISPH_AVX512_SCAN
     if (scan_candidates_vectorised()) return &scan_candidates_avx512<D>;
 #endif
@@ -117,8 +117,8 @@ Index scan_candidates(const Real* xs, const Index* ids, Index kb, Index ke, cons
 template Index scan_candidates<2>(const Real*, const Index*, Index, Index, const Real*, Index, Real, Index*);
 template Index scan_candidates<3>(const Real*, const Index*, Index, Index, const Real*, Index, Real, Index*);
 template Index scan_candidates_portable<2>(const Real*, const Index*, Index, Index, const Real*, Index, Real, Index*);
-template ScanCandidates<2> scan_candidates_for_this_cpu<2>();
-template ScanCandidates<3> scan_candidates_for_this_cpu<3>();
 template Index scan_candidates_portable<3>(const Real*, const Index*, Index, Index, const Real*, Index, Real, Index*);
+template ScanCandidates scan_candidates_for_this_cpu<2>();
+template ScanCandidates scan_candidates_for_this_cpu<3>();
 
 }  // namespace isph

@@ -40,10 +40,9 @@ bool scan_candidates_vectorised();
 
 /// scan_candidates's signature, and the function it runs on this CPU: a search calls it through
 /// this pointer, chosen once, rather than through the dispatch at every run of cells.
-template <int D>
 using ScanCandidates = Index (*)(const Real*, const Index*, Index, Index, const Real*, Index, Real,
                                  Index*);
 template <int D>
-ScanCandidates<D> scan_candidates_for_this_cpu();
+ScanCandidates scan_candidates_for_this_cpu();
 
 }  // namespace isph

@@ -85,8 +85,8 @@ std::span<const Index> radix_ascending(std::span<Index> v) {
 
 // How many of the candidates xs[kb, ke) (ids[kb, ke)) lie within the support of xi, i itself
 // not counted: the search's first pass, over about twice the neighbours. Cloned like rank_into;
-// the fill (scan_candidates) tests the same squared_distance, so the two agree at every vector width (and
-// the fill checks that they do before it writes a row).
+// the fill (scan_candidates) tests the same squared_distance, so the two agree at every vector
+// width (and the fill checks that they do before it writes a row).
 template <int D>
 ISPH_CLONES Index count_within(const Real* xs, const Index* ids, Index kb, Index ke,
                                const Real* xi, Index i, Real rc2) {
@@ -224,7 +224,7 @@ void build_neighbours(std::span<const Vec<D>> x, const QuinticKernel<D>& kernel,
     nbrs.closest.resize(static_cast<std::size_t>(n));
     const typename QuinticKernel<D>::Pairwise kernel_pair(kernel);
     std::atomic<bool> miscounted{false};
-    const ScanCandidates<D> scan = scan_candidates_for_this_cpu<D>();
+    const ScanCandidates scan = scan_candidates_for_this_cpu<D>();
     for_each_index(n, [&](Index i) {
         // the row's candidates within reach (scan_candidates, in grid order), its j ascending (a
         // small int sort), then the kernel values in that order
