@@ -4,6 +4,7 @@
 // bits. Reductions are done over fixed blocks whose partial results are combined in block order:
 // never `omp reduction(+)` on floats and never per-thread accumulators (STYLE rule 11).
 #include <algorithm>
+#include <array>
 #include <vector>
 
 #include "types.hpp"
@@ -47,22 +48,35 @@ void for_each_index_light(Index n, F&& f) {
     for (Index i = 0; i < n; ++i) f(i);
 }
 
+/// The K sums sum_{i<n} f(i)[k] of f(i) -> std::array<Real, K>, in one pass, each with a fixed
+/// summation order independent of the thread count (and of whether the blocks run in parallel:
+/// `light` keeps short sums on one thread, same bits). Each sum has the bits fixed_order_sum
+/// gives it alone.
+template <int K, class F>
+std::array<Real, K> fixed_order_sums(Index n, F&& f, bool light = false) {
+    const Index nb = (n + kReductionBlock - 1) / kReductionBlock;
+    std::vector<std::array<Real, K>> part(static_cast<std::size_t>(nb));
+#pragma omp parallel for schedule(static) if (!light || n >= kLightParallelMin)
+    for (Index b = 0; b < nb; ++b) {
+        std::array<Real, K> s{};
+        const Index e = std::min<Index>(n, (b + 1) * kReductionBlock);
+        for (Index i = b * kReductionBlock; i < e; ++i) {
+            const std::array<Real, K> v = f(i);
+            for (int k = 0; k < K; ++k) s[k] += v[k];
+        }
+        part[static_cast<std::size_t>(b)] = s;
+    }
+    std::array<Real, K> s{};
+    for (const auto& v : part)
+        for (int k = 0; k < K; ++k) s[k] += v[k];
+    return s;
+}
+
 /// sum_{i<n} f(i), with a fixed summation order independent of the thread count (and of whether
 /// the blocks run in parallel: `light` keeps short sums on one thread, same bits).
 template <class F>
 Real fixed_order_sum(Index n, F&& f, bool light = false) {
-    const Index nb = (n + kReductionBlock - 1) / kReductionBlock;
-    std::vector<Real> part(static_cast<std::size_t>(nb), 0.0);
-#pragma omp parallel for schedule(static) if (!light || n >= kLightParallelMin)
-    for (Index b = 0; b < nb; ++b) {
-        Real s = 0.0;
-        const Index e = std::min<Index>(n, (b + 1) * kReductionBlock);
-        for (Index i = b * kReductionBlock; i < e; ++i) s += f(i);
-        part[static_cast<std::size_t>(b)] = s;
-    }
-    Real s = 0.0;
-    for (Real v : part) s += v;
-    return s;
+    return fixed_order_sums<1>(n, [&](Index i) { return std::array<Real, 1>{f(i)}; }, light)[0];
 }
 
 /// max_{i<n} f(i) (init if n == 0). max is exact, so any order gives the same bits.

@@ -4,6 +4,7 @@
 #include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseCore>
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <vector>
@@ -13,6 +14,12 @@ namespace isph {
 namespace {
 Real dot(std::span<const Real> a, std::span<const Real> b) {
     return fixed_order_sum(static_cast<Index>(a.size()), [&](Index i) { return a[i] * b[i]; }, true);
+}
+// {r.z, r.r} in one pass over r, each with dot()'s bits
+std::array<Real, 2> dot_rz_rr(std::span<const Real> r, std::span<const Real> z) {
+    return fixed_order_sums<2>(static_cast<Index>(r.size()), [&](Index i) {
+        return std::array<Real, 2>{r[i] * z[i], r[i] * r[i]};
+    }, true);
 }
 
 using SpMat = Eigen::SparseMatrix<Real, Eigen::ColMajor, int>;
@@ -54,7 +61,9 @@ Real residual_norm(const CsrMatrix& A, std::span<const Real> b, std::span<const 
 namespace {
 // preconditioned CG, warm-started from p; `precondition(r, z)` sets z = M^-1 r. The recursive
 // residual drifts from the true one: when it reaches the target, the true residual is
-// recomputed and CG restarted from the current iterate if that is still too big
+// recomputed and CG restarted from the current iterate if that is still too big. A warm start
+// that already meets the target is returned before the preconditioner is first called (amg-pcg
+// then builds no hierarchy: still water).
 template <class Precondition>
 SolveReport pcg(const CsrMatrix& A, std::span<const Real> b, std::span<Real> p, Real tolerance,
                 int max_iterations, Real bnorm, Precondition&& precondition) {
@@ -63,13 +72,15 @@ SolveReport pcg(const CsrMatrix& A, std::span<const Real> b, std::span<Real> p, 
     std::vector<Real> r(n), z(n), d(n), q(n);
     const Real target = tolerance * bnorm;
     int it = 0;
+    Real true_rnorm = -1;  // |b - A p| of the final p, when the last restart computed it
     for (int restart = 0; restart < 4; ++restart) {
         A.multiply(p, q);
         for_each_index_light(n, [&](Index i) { r[i] = b[i] - q[i]; });
+        Real rnorm = std::sqrt(dot(r, r));
+        true_rnorm = rnorm;
+        if (rnorm <= target || it >= max_iterations) break;
         precondition(r, z);
         for_each_index_light(n, [&](Index i) { d[i] = z[i]; });
-        Real rnorm = std::sqrt(dot(r, r));
-        if (rnorm <= target || it >= max_iterations) break;
         Real rz = dot(r, z);
         bool breakdown = false;
         while (rnorm > target && it < max_iterations) {
@@ -81,18 +92,21 @@ SolveReport pcg(const CsrMatrix& A, std::span<const Real> b, std::span<Real> p, 
                 p[i] += a * d[i];
                 r[i] -= a * q[i];
             });
+            true_rnorm = -1;
             precondition(r, z);
-            const Real rz_new = dot(r, z);
+            const auto [rz_new, rr] = dot_rz_rr(r, z);
             const Real beta = rz_new / rz;
             rz = rz_new;
             for_each_index_light(n, [&](Index i) { d[i] = z[i] + beta * d[i]; });
-            rnorm = std::sqrt(dot(r, r));
+            rnorm = std::sqrt(rr);
             ++it;
         }
         if (breakdown) break;
     }
     rep.iterations = it;
-    rep.relative_residual = residual_norm(A, b, p) / bnorm;
+    // the true residual, recomputed unless the last restart just did (the same sum, the same bits)
+    const Real rtrue = true_rnorm >= 0 ? true_rnorm : residual_norm(A, b, p);
+    rep.relative_residual = rtrue / bnorm;
     rep.converged = rep.relative_residual <= tolerance;
     return rep;
 }
@@ -149,62 +163,63 @@ SolveReport solve_amg_pcg(const CsrMatrix& A, std::span<const Real> b, std::span
     Real bnorm = 0;
     if (trivial(A, b, p, bnorm, rep)) return rep;
     const Index n = A.rows;
-    {
-        // a warm start that already meets the tolerance needs no hierarchy (still water)
-        const Real r0 = residual_norm(A, b, p);
-        if (r0 <= tolerance * bnorm) {
-            rep.relative_residual = r0 / bnorm;
-            rep.converged = true;
-            return rep;
-        }
-    }
     const bool by_particle = !ids.particle_of_row.empty();
-    if (!cache.amg) cache.amg = std::make_shared<AmgPreconditioner>(options);
-    const bool stale = cache.amg_age >= reuse ||
-                       (!by_particle && cache.amg->rows() != n) ||
-                       (by_particle && static_cast<Index>(cache.amg_row_of_particle.size()) != ids.particles);
-    if (stale) {
-        const auto t0 = std::chrono::steady_clock::now();
-        cache.amg->setup(A);
-        rep.setup_seconds =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        if (cache.keep_setup_matrix) cache.amg_setup_matrix = A;
-        cache.amg_age = 0;
-        ++cache.setups;
-        rep.preconditioner_setup = true;
-        if (by_particle) {
-            cache.amg_row_of_particle.assign(static_cast<std::size_t>(ids.particles), -1);
-            for (Index r = 0; r < n; ++r) cache.amg_row_of_particle[ids.particle_of_row[r]] = r;
+    // The hierarchy is looked at when CG first preconditions: a warm start that already meets
+    // the tolerance returns before that, and then needs no hierarchy (still water).
+    bool matched = false;  // rows matched to a kept hierarchy's by particle
+    std::vector<Index> old_row;
+    std::vector<Real> inv_diag, r_old, z_old;
+    AmgPreconditioner* amg = nullptr;
+    const auto prepare = [&] {
+        if (!cache.amg) cache.amg = std::make_shared<AmgPreconditioner>(options);
+        const bool stale = cache.amg_age >= reuse ||
+                           (!by_particle && cache.amg->rows() != n) ||
+                           (by_particle && static_cast<Index>(cache.amg_row_of_particle.size()) != ids.particles);
+        if (stale) {
+            const auto t0 = std::chrono::steady_clock::now();
+            cache.amg->setup(A);
+            rep.setup_seconds =
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            if (cache.keep_setup_matrix) cache.amg_setup_matrix = A;
+            cache.amg_age = 0;
+            ++cache.setups;
+            rep.preconditioner_setup = true;
+            if (by_particle) {
+                cache.amg_row_of_particle.assign(static_cast<std::size_t>(ids.particles), -1);
+                for (Index r = 0; r < n; ++r) cache.amg_row_of_particle[ids.particle_of_row[r]] = r;
+            }
         }
-    }
-    ++cache.amg_age;
-    AmgPreconditioner& amg = *cache.amg;
-    SolveReport out;
-    if (rep.preconditioner_setup || !by_particle) {
-        out = pcg(A, b, p, tolerance, max_iterations, bnorm,
-                  [&](const std::vector<Real>& r, std::vector<Real>& z) { amg.apply(r, z); });
-    } else {
+        ++cache.amg_age;
+        amg = cache.amg.get();
+        matched = !rep.preconditioner_setup && by_particle;
+        if (!matched) return;
         // this step's rows in the hierarchy's numbering (-1: a new unknown, preconditioned by
         // its diagonal)
-        const Index m = amg.rows();
-        std::vector<Index> old_row(static_cast<std::size_t>(n));
+        const Index m = amg->rows();
+        old_row.resize(static_cast<std::size_t>(n));
         for_each_index(n, [&](Index r) { old_row[r] = cache.amg_row_of_particle[ids.particle_of_row[r]]; });
         // the diagonal preconditions only the new unknowns: their rows alone are searched for it
-        std::vector<Real> inv_diag(static_cast<std::size_t>(n));
+        inv_diag.resize(static_cast<std::size_t>(n));
         for_each_index(n, [&](Index r) { inv_diag[r] = old_row[r] >= 0 ? 0.0 : inverse_diagonal_of_row(A, r); });
-        std::vector<Real> r_old(static_cast<std::size_t>(m)), z_old(static_cast<std::size_t>(m));
-        out = pcg(A, b, p, tolerance, max_iterations, bnorm,
-                  [&](const std::vector<Real>& r, std::vector<Real>& z) {
-                      std::fill(r_old.begin(), r_old.end(), 0.0);
-                      for_each_index_light(n, [&](Index i) {
-                          if (old_row[i] >= 0) r_old[old_row[i]] = r[i];
-                      });
-                      amg.apply(r_old, z_old);
-                      for_each_index_light(n, [&](Index i) {
-                          z[i] = old_row[i] >= 0 ? z_old[old_row[i]] : inv_diag[i] * r[i];
-                      });
-                  });
-    }
+        r_old.resize(static_cast<std::size_t>(m));
+        z_old.resize(static_cast<std::size_t>(m));
+    };
+    SolveReport out = pcg(A, b, p, tolerance, max_iterations, bnorm,
+                          [&](const std::vector<Real>& r, std::vector<Real>& z) {
+                              if (!amg) prepare();
+                              if (!matched) {
+                                  amg->apply(r, z);
+                                  return;
+                              }
+                              std::fill(r_old.begin(), r_old.end(), 0.0);
+                              for_each_index_light(n, [&](Index i) {
+                                  if (old_row[i] >= 0) r_old[old_row[i]] = r[i];
+                              });
+                              amg->apply(r_old, z_old);
+                              for_each_index_light(n, [&](Index i) {
+                                  z[i] = old_row[i] >= 0 ? z_old[old_row[i]] : inv_diag[i] * r[i];
+                              });
+                          });
     out.preconditioner_setup = rep.preconditioner_setup;
     out.setup_seconds = rep.setup_seconds;
     return out;

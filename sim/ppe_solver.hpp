@@ -25,7 +25,7 @@ struct SolveReport {
 /// leave the free surface).
 struct PpeSolverCache {
     std::shared_ptr<AmgPreconditioner> amg;
-    int amg_age = 0;                       // solves since the hierarchy was set up
+    int amg_age = 0;                       // solves that used the hierarchy since its setup
     std::vector<Index> amg_row_of_particle;  // row of the hierarchy's matrix, or -1
     int setups = 0;                        // hierarchies built so far
     bool keep_setup_matrix = false;        // keep a copy of the matrix each hierarchy is built on

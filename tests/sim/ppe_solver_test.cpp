@@ -219,6 +219,47 @@ TEST(PpeSolverAmg, KeptHierarchyServesChangedUnknowns) {
     EXPECT_LE(rk3.iterations, 2 * rf3.iterations) << rk3.iterations << " vs fresh " << rf3.iterations;
 }
 
+// amg-pcg looks at its hierarchy only when CG first preconditions: a warm start that already
+// meets the tolerance (still water) builds none and does not age a kept one; the report's
+// residual is the true one, whether recomputed at the end or kept from the last restart
+TEST(PpeSolverAmg, WarmStartThatMeetsTheToleranceBuildsNoHierarchy) {
+    const CsrMatrix A = poisson(30);
+    const std::vector<Real> b = rhs(A.rows);
+    const auto true_residual = [&](const std::vector<Real>& p) {
+        std::vector<Real> q(A.rows);
+        A.multiply(p, q);
+        Real s = 0, bb = 0;
+        for (Index i = 0; i < A.rows; ++i) { s += (b[i] - q[i]) * (b[i] - q[i]); bb += b[i] * b[i]; }
+        return std::sqrt(s / bb);
+    };
+    PpeParams prm;
+    prm.solver = "amg-pcg";
+    prm.tolerance = 1e-9;
+    std::vector<Real> p(A.rows, 0.0);
+    solve_jacobi_pcg(A, b, p, 1e-11, 5000);
+    PpeSolverCache cache;
+    const SolveReport still = solve_ppe(prm, A, b, p, cache);
+    EXPECT_TRUE(still.converged);
+    EXPECT_EQ(still.iterations, 0);
+    EXPECT_FALSE(still.preconditioner_setup);
+    EXPECT_EQ(cache.setups, 0);
+    EXPECT_EQ(cache.amg_age, 0);
+    EXPECT_NEAR(still.relative_residual, true_residual(p), 1e-6 * true_residual(p));
+
+    std::vector<Real> cold(A.rows, 0.0);
+    const SolveReport first = solve_ppe(prm, A, b, cold, cache);
+    EXPECT_TRUE(first.converged);
+    EXPECT_GT(first.iterations, 0);
+    EXPECT_TRUE(first.preconditioner_setup);
+    EXPECT_EQ(cache.setups, 1);
+    EXPECT_EQ(cache.amg_age, 1);
+    EXPECT_NEAR(first.relative_residual, true_residual(cold), 1e-6 * true_residual(cold));
+    // solved again from its own answer: no iteration, and the kept hierarchy does not age
+    const SolveReport again = solve_ppe(prm, A, b, cold, cache);
+    EXPECT_EQ(again.iterations, 0);
+    EXPECT_EQ(cache.amg_age, 1);
+}
+
 // CHOLMOD: the direct solve gives Jacobi-PCG's solution with a residual at round-off, and the
 // same bits for 1 and 2 threads
 TEST(PpeSolverCholmod, DirectSolveMatchesIterativeAndIsBitIdentical) {
