@@ -52,9 +52,9 @@ std::vector<Real> inverse_diagonal(const CsrMatrix& A) {
 
 // |b - A p|, recomputed
 Real residual_norm(const CsrMatrix& A, std::span<const Real> b, std::span<const Real> p) {
-    std::vector<Real> q(static_cast<std::size_t>(A.rows));
-    A.multiply(p, q);
-    return std::sqrt(fixed_order_sum(A.rows, [&](Index i) { return (b[i] - q[i]) * (b[i] - q[i]); }));
+    std::vector<Real> r(static_cast<std::size_t>(A.rows));
+    A.residual(b, p, r);
+    return std::sqrt(fixed_order_sum(A.rows, [&](Index i) { return r[i] * r[i]; }));
 }
 }  // namespace
 
@@ -62,23 +62,29 @@ namespace {
 // preconditioned CG, warm-started from p; `precondition(r, z)` sets z = M^-1 r. The recursive
 // residual drifts from the true one: when it reaches the target, the true residual is
 // recomputed and CG restarted from the current iterate if that is still too big. A warm start
-// that already meets the target is returned before the preconditioner is first called (amg-pcg
-// then builds no hierarchy: still water).
-template <class Precondition>
+// that already meets the target is returned before `prepare()` (amg-pcg's hierarchy: still water
+// needs none) and the preconditioner are first called. Only r is held while prepare() runs (the
+// hierarchy's setup is the run's peak of memory).
+template <class Prepare, class Precondition>
 SolveReport pcg(const CsrMatrix& A, std::span<const Real> b, std::span<Real> p, Real tolerance,
-                int max_iterations, Real bnorm, Precondition&& precondition) {
+                int max_iterations, Real bnorm, Prepare&& prepare, Precondition&& precondition) {
     const Index n = A.rows;
     SolveReport rep;
-    std::vector<Real> r(n), z(n), d(n), q(n);
+    std::vector<Real> r(n), z, d, q;
     const Real target = tolerance * bnorm;
     int it = 0;
     Real true_rnorm = -1;  // |b - A p| of the final p, when the last restart computed it
     for (int restart = 0; restart < 4; ++restart) {
-        A.multiply(p, q);
-        for_each_index_light(n, [&](Index i) { r[i] = b[i] - q[i]; });
+        A.residual(b, p, r);
         Real rnorm = std::sqrt(dot(r, r));
         true_rnorm = rnorm;
         if (rnorm <= target || it >= max_iterations) break;
+        if (z.empty()) {
+            prepare();
+            z.resize(n);
+            d.resize(n);
+            q.resize(n);
+        }
         precondition(r, z);
         for_each_index_light(n, [&](Index i) { d[i] = z[i]; });
         Real rz = dot(r, z);
@@ -130,7 +136,7 @@ SolveReport solve_jacobi_pcg(const CsrMatrix& A, std::span<const Real> b, std::s
     if (trivial(A, b, p, bnorm, rep)) return rep;
     const Index n = A.rows;
     const std::vector<Real> inv_diag = inverse_diagonal(A);
-    return pcg(A, b, p, tolerance, max_iterations, bnorm,
+    return pcg(A, b, p, tolerance, max_iterations, bnorm, [] {},
                [&](const std::vector<Real>& r, std::vector<Real>& z) {
                    for_each_index_light(n, [&](Index i) { z[i] = inv_diag[i] * r[i]; });
                });
@@ -149,7 +155,7 @@ SolveReport solve_ic_pcg(const CsrMatrix& A, std::span<const Real> b, std::span<
     ic.compute(L);
     if (ic.info() != Eigen::Success)  // not positive definite enough to factor
         return solve_jacobi_pcg(A, b, p, tolerance, max_iterations);
-    return pcg(A, b, p, tolerance, max_iterations, bnorm,
+    return pcg(A, b, p, tolerance, max_iterations, bnorm, [] {},
                [&](const std::vector<Real>& r, std::vector<Real>& z) {
                    Eigen::Map<const Eigen::VectorXd> rm(r.data(), static_cast<Eigen::Index>(n));
                    Eigen::Map<Eigen::VectorXd>(z.data(), static_cast<Eigen::Index>(n)) = ic.solve(rm);
@@ -164,8 +170,8 @@ SolveReport solve_amg_pcg(const CsrMatrix& A, std::span<const Real> b, std::span
     if (trivial(A, b, p, bnorm, rep)) return rep;
     const Index n = A.rows;
     const bool by_particle = !ids.particle_of_row.empty();
-    // The hierarchy is looked at when CG first preconditions: a warm start that already meets
-    // the tolerance returns before that, and then needs no hierarchy (still water).
+    // The hierarchy is looked at when CG is about to precondition (pcg's prepare()): a warm start
+    // that already meets the tolerance returns before that, and needs no hierarchy (still water).
     bool matched = false;  // rows matched to a kept hierarchy's by particle
     std::vector<Index> old_row;
     std::vector<Real> inv_diag, r_old, z_old;
@@ -204,9 +210,8 @@ SolveReport solve_amg_pcg(const CsrMatrix& A, std::span<const Real> b, std::span
         r_old.resize(static_cast<std::size_t>(m));
         z_old.resize(static_cast<std::size_t>(m));
     };
-    SolveReport out = pcg(A, b, p, tolerance, max_iterations, bnorm,
+    SolveReport out = pcg(A, b, p, tolerance, max_iterations, bnorm, prepare,
                           [&](const std::vector<Real>& r, std::vector<Real>& z) {
-                              if (!amg) prepare();
                               if (!matched) {
                                   amg->apply(r, z);
                                   return;

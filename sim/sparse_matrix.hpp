@@ -24,6 +24,14 @@ struct CsrMatrix {
             y[i] = s;
         });
     }
+    /// r = b - A x, with the bits of b - (the product): no vector for the product
+    void residual(std::span<const Real> b, std::span<const Real> x, std::span<Real> r) const {
+        for_each_row(rows, [&](Index i) {
+            Real s = 0;
+            for (Index k = row_ptr[i]; k < row_ptr[i + 1]; ++k) s += val[k] * x[col[k]];
+            r[i] = b[i] - s;
+        });
+    }
 };
 
 }  // namespace isph
