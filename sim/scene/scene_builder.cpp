@@ -92,7 +92,7 @@ Params<D> make_params(const SceneSpec& spec) {
     p.ppe.solver = spec.solver.type;
     p.ppe.tolerance = spec.solver.tolerance.value_or(default_tolerance(spec.method.preset, D));
     p.ppe.max_iterations = spec.solver.max_iterations;
-    p.ppe.amg_reuse = spec.solver.amg_reuse;
+    p.ppe.amg_reuse = spec.solver.amg_reuse.value_or(default_amg_reuse(!spec.bodies.empty()));
     const bool passive_solid = std::any_of(spec.bodies.begin(), spec.bodies.end(), [&](const BodySpec& b) {
         return !b.hydrostatic.value_or(p.hydrostatic_bodies);
     });

@@ -125,7 +125,9 @@ struct SolverSpec {
     // relative residual |Ax-b|/|b|; unset: default_tolerance() (scene_builder.hpp)
     std::optional<double> tolerance;
     int max_iterations = 10000;
-    int amg_reuse = 10;            // amg-pcg: solves one AMG hierarchy serves (1: every step)
+    // amg-pcg: solves one AMG hierarchy serves (1: every step); unset: default_amg_reuse()
+    // (scene_builder.hpp)
+    std::optional<int> amg_reuse;
     // amg-pcg's V-cycle: "threaded" (ours, on hypre's hierarchy) | "hypre"; unset:
     // default_amg_cycle() (scene_builder.hpp)
     std::optional<std::string> amg_cycle;

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "scene/json_reader.hpp"
+#include "scene/scene_builder.hpp"
 
 namespace isph {
 namespace {
@@ -38,6 +39,23 @@ std::string patched_scene(const char* scene, const std::string& patch) {
 }
 
 std::string patched(const std::string& patch) { return patched_scene(kMinimal2d, patch); }
+
+// amg_reuse unset: 20 solves a hierarchy without bodies, 10 with (default_amg_reuse); a scene's
+// own value is kept
+TEST(SceneLoader, AmgReuseDefaultsBySceneAndKeepsANamedValue) {
+    const SceneSpec plain = parse_scene_text(kMinimal2d, "plain.json");
+    EXPECT_EQ(make_params<2>(plain).ppe.amg_reuse, 20);
+    const std::string body =
+        R"("bodies": [{"name": "b", "box": {"min": [0.5, 0.35], "max": [0.6, 0.45]}, "density_ratio": 0.5}])";
+    const SceneSpec with_body = parse_scene_text(patched("{" + body + "}"), "body.json");
+    EXPECT_EQ(make_params<2>(with_body).ppe.amg_reuse, 10);
+    const SceneSpec named = parse_scene_text(patched(R"({"solver": {"amg_reuse": 7}})"), "named.json");
+    EXPECT_EQ(named.solver.amg_reuse, 7);
+    EXPECT_EQ(make_params<2>(named).ppe.amg_reuse, 7);
+    const SceneSpec named_body =
+        parse_scene_text(patched("{" + body + R"(, "solver": {"amg_reuse": 30}})"), "named_body.json");
+    EXPECT_EQ(make_params<2>(named_body).ppe.amg_reuse, 30);
+}
 
 TEST(SceneLoader, MinimalSceneGivesDocumentedDefaults) {
     const SceneSpec s = parse_scene_text(kMinimal2d, "scenes/small/minimal.json");
@@ -73,7 +91,7 @@ TEST(SceneLoader, MinimalSceneGivesDocumentedDefaults) {
     EXPECT_DOUBLE_EQ(s.time.dt_max, 1.0);
 
     EXPECT_EQ(s.solver.type, "amg-pcg");
-    EXPECT_EQ(s.solver.amg_reuse, 10);
+    EXPECT_FALSE(s.solver.amg_reuse.has_value());
     EXPECT_FALSE(s.solver.tolerance.has_value());
     EXPECT_EQ(s.solver.max_iterations, 10000);
 
@@ -466,6 +484,8 @@ std::vector<BadScene> bad_scenes() {
         bad("BodyModelNotABool",
             patched(R"({"bodies": [{"name": "b", "box": {"min": [0.5, 0.35], "max": [0.6, 0.45]}, "density_ratio": 0.5, "hydrostatic": "yes"}]})"),
             "/bodies/0/hydrostatic", {"expected true or false, got \"yes\""}),
+        bad("AmgReuseZero", patched(R"({"solver": {"amg_reuse": 0}})"), "/solver/amg_reuse",
+            {"expected an integer", "got 0"}),
         bad("UnknownAmgCycle", patched(R"({"solver": {"amg_cycle": "w-cycle"}})"), "/solver/amg_cycle",
             {"expected one of \"threaded\", \"hypre\", got \"w-cycle\""}),
         bad("MisspeltWallTypeSuggests",
