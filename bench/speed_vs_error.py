@@ -81,12 +81,13 @@ def run_wave(sets, threads):
             "ppe_iterations_mean": d["ppe"]["iterations_mean"],
             "stages_s": {"ppe_solve": w["ppe_solve"], "ppe_setup": w["ppe_setup"]},
             "crest_over_H": g3["crest_eta"] / t["H"],
-            "celerity_error": d["wave"]["celerity"][0]["error_percent"] / 100}
+            "celerity_error": (d["wave"]["celerity"][0]["error_percent"] / 100
+                               if d["wave"]["celerity"] else "")}
 
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--quick", action="store_true", help="the two coarser resolutions only")
+    ap.add_argument("--quick", action="store_true", help="without the finest resolution of each scene")
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--scenes", default="", help="comma-separated: still_water, dam_break, wave_paddle")
     a = ap.parse_args()

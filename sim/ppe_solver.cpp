@@ -113,7 +113,8 @@ SolveReport pcg(const CsrMatrix& A, std::span<const Real> b, std::span<Real> p, 
     // the true residual, recomputed unless the last restart just did (the same sum, the same bits)
     const Real rtrue = true_rnorm >= 0 ? true_rnorm : residual_norm(A, b, p);
     rep.relative_residual = rtrue / bnorm;
-    rep.converged = rep.relative_residual <= tolerance;
+    // either form of the test (they can differ in the last bit of the division)
+    rep.converged = rtrue <= target || rep.relative_residual <= tolerance;
     return rep;
 }
 

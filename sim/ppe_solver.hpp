@@ -37,7 +37,8 @@ struct PpeParams {
     std::string solver = "amg-pcg";  // jacobi-pcg | ic-pcg | amg-pcg (the default, by measurement) | cholmod
     Real tolerance = 1e-9;
     int max_iterations = 10000;
-    int amg_reuse = 10;               // amg-pcg: keep a hierarchy for this many solves
+    int amg_reuse = 10;               // amg-pcg: keep a hierarchy for this many solves (a scene's
+                                      // default: default_amg_reuse() in scene/scene_builder.hpp)
     AmgOptions amg;                   // amg-pcg: BoomerAMG's settings
 };
 

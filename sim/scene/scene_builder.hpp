@@ -46,7 +46,7 @@ inline std::string default_amg_cycle(bool passive_solid_bodies) {
 
 /// Solves one AMG hierarchy serves, for a scene that names none: 20 without bodies, 10 with.
 /// Measured 2026-12-22 (bench/README.md, session 23), 20 against 10: the 1 m column to 0.5 s,
-/// the dam break at a/80 and the solitary wave at d/30 took 8% less PPE time for the same
+/// the dam break at a/80 and the solitary wave at d/30 took 8-9% less PPE time for the same
 /// iterations a solve (11.7-11.8, 11.7, 8.1-8.2), the errors unchanged; Scott Russell's dropped
 /// box changes the unknowns faster, and there 20 took 9% more (17.7 iterations against 15.7).
 inline int default_amg_reuse(bool has_bodies) { return has_bodies ? 10 : 20; }

@@ -121,6 +121,26 @@ TEST(PpeSolver, ReportsNonConvergence) {
     EXPECT_GT(rep.relative_residual, 1e-9);
 }
 
+// An indefinite A breaks CG down after one iteration (d.Ad = -300 < 0, worked by hand for
+// diag(1, 2, -1), b = 1, p = 0): the report gives the residual of the iterate it returns,
+// |(-4, -4, 6)| / |b| = sqrt(68 / 3), not the warm start's 1
+TEST(PpeSolver, BreakdownReportsTheResidualOfTheIterateItReturns) {
+    CsrMatrix A;
+    A.rows = 3;
+    A.row_ptr = {0, 1, 2, 3};
+    A.col = {0, 1, 2};
+    A.val = {1.0, 2.0, -1.0};
+    const std::vector<Real> b(3, 1.0);
+    std::vector<Real> p(3, 0.0);
+    const SolveReport rep = solve_jacobi_pcg(A, b, p, 1e-9, 100);
+    EXPECT_EQ(rep.iterations, 1);
+    EXPECT_FALSE(rep.converged);
+    EXPECT_NEAR(p[0], 5.0, 1e-14);
+    EXPECT_NEAR(p[1], 2.5, 1e-14);
+    EXPECT_NEAR(p[2], 5.0, 1e-14);
+    EXPECT_NEAR(rep.relative_residual, std::sqrt(68.0 / 3.0), 1e-13);
+}
+
 TEST(PpeSolver, BitIdenticalForOneAndTwoThreads) {
     const CsrMatrix A = poisson(90);  // > one reduction block
     const std::vector<Real> b = rhs(A.rows);
