@@ -760,6 +760,7 @@ class Driver {
             {"amg_cycle", prm_.ppe.solver == "amg-pcg"
                               ? json(prm_.ppe.amg.threaded_cycle ? "threaded" : "hypre")
                               : json(nullptr)},
+            {"amg_reuse", prm_.ppe.solver == "amg-pcg" ? json(prm_.ppe.amg_reuse) : json(nullptr)},
             {"tolerance", prm_.ppe.tolerance},
             {"solves", stats_.solves},
             {"iterations_mean", stats_.solves > 0

@@ -183,6 +183,7 @@ TEST_F(TinyRun, RunJsonHasTheReportedFields) {
     EXPECT_GE(j["ppe"]["iterations_mean"].get<double>(), 0.0);
     if (j["ppe"]["solver"] == "amg-pcg") {
         EXPECT_EQ(j["ppe"]["amg_cycle"], "threaded");  // no bodies
+        EXPECT_EQ(j["ppe"]["amg_reuse"], 20);  // no bodies: default_amg_reuse
     }
     EXPECT_GE(j["ppe"]["iterations_max"].get<int>(), 0);
     EXPECT_GT(j["closest_pair_min_over_d0"].get<double>(), 0.5);
@@ -209,6 +210,7 @@ TEST(RunJson, ListsEachBodysModel) {
     EXPECT_EQ(j["bodies"][0]["model"], "hydrostatic");
     EXPECT_EQ(j["bodies"][1]["model"], "passive_solid");
     EXPECT_EQ(j["ppe"]["amg_cycle"], "hypre");  // a passive solid in the scene
+    EXPECT_EQ(j["ppe"]["amg_reuse"], 10);       // bodies: default_amg_reuse
     fs::remove_all(dir);
 }
 
