@@ -47,29 +47,32 @@ WAVE_SETS = ["wave.H_over_d=0.4", "time.end=3.2", "domain.max=[5.3, 1.6]", "flui
              '{"type":"wave_gauge","name":"g3","x":3.0,"level":0.3}]']
 
 
-def run(scene, sets, threads):
-    cmd = [os.path.join(ROOT, "build", "isph-bench"), os.path.join(ROOT, "scenes", scene + ".json"),
-           "--threads", str(threads), "--shared", os.path.join(ROOT, "..", "shared")]
+def execute(cmd, sets):
+    """Runs cmd with each of sets as --set; (stdout, None), or (None, why it failed)."""
     for s in sets:
-        cmd += ["--set", s]
+        cmd = cmd + ["--set", s]
     env = dict(os.environ, OMP_WAIT_POLICY="PASSIVE")
     p = subprocess.run(cmd, capture_output=True, text=True, env=env)
     if p.returncode != 0:
-        return {"failed": p.stderr.strip().splitlines()[-1] if p.stderr.strip() else f"exit {p.returncode}"}
-    return json.loads(p.stdout.strip().splitlines()[-1])
+        return None, p.stderr.strip().splitlines()[-1] if p.stderr.strip() else f"exit {p.returncode}"
+    return p.stdout, None
+
+
+def run(scene, sets, threads):
+    out, failed = execute([os.path.join(ROOT, "build", "isph-bench"), os.path.join(ROOT, "scenes", scene + ".json"),
+                           "--threads", str(threads), "--shared", os.path.join(ROOT, "..", "shared")], sets)
+    if failed:
+        return {"failed": failed}
+    return json.loads(out.strip().splitlines()[-1])
 
 
 def run_wave(sets, threads):
     """isph-render on the paddle scene (isph-bench has no wave gauges); the same keys as run()."""
     with tempfile.TemporaryDirectory() as out:
-        cmd = [os.path.join(ROOT, "build", "isph-render"), os.path.join(ROOT, "scenes", "wave_paddle.json"),
-               "--threads", str(threads), "--out", out, "--quiet", "--no-video"]
-        for s in WAVE_SETS + sets:
-            cmd += ["--set", s]
-        env = dict(os.environ, OMP_WAIT_POLICY="PASSIVE")
-        p = subprocess.run(cmd, capture_output=True, text=True, env=env)
-        if p.returncode != 0:
-            return {"failed": p.stderr.strip().splitlines()[-1] if p.stderr.strip() else f"exit {p.returncode}"}
+        _, failed = execute([os.path.join(ROOT, "build", "isph-render"), os.path.join(ROOT, "scenes", "wave_paddle.json"),
+                             "--threads", str(threads), "--out", out, "--quiet", "--no-video"], WAVE_SETS + sets)
+        if failed:
+            return {"failed": failed}
         with open(os.path.join(out, "run.json")) as f:
             d = json.load(f)
     w, t, g3 = d["wall_time"], d["wave"]["theory"], d["wave"]["gauges"][1]
