@@ -10,7 +10,11 @@
 #include <cstdio>
 #include <iostream>
 #include <string>
+#include <utility>
 #include <vector>
+
+#include <Eigen/IterativeLinearSolvers>
+#include <Eigen/SparseCore>
 
 #include "amg_preconditioner.hpp"
 #include "isph_step.hpp"
@@ -153,6 +157,8 @@ int main(int argc, char** argv) {
                 cases.push_back({"amg HMIS th0.25 agg1 drop" + std::to_string(drop).substr(0, 4), "amg-pcg", o, tol});
             }
         }
+        // Jacobi-PCG's time and iterations at each tolerance, for the AMG cases' bounds below
+        std::vector<std::pair<double, std::pair<double, int>>> jacobi_at;
         for (const Case& c : cases) {
             std::vector<double> total, setup;
             SolveReport rep;
@@ -173,9 +179,51 @@ int main(int argc, char** argv) {
             }
             const Real err = std::sqrt(fixed_order_sum(n, [&](Index i) { return (p[i] - ref[i]) * (p[i] - ref[i]); })) / ref_norm;
             std::printf("{\"case\": \"%s\", \"tolerance\": %g, \"unknowns\": %d, \"iterations\": %d, "
-                        "\"residual\": %.2e, \"solve_s\": %.4f, \"setup_s\": %.4f, \"p_rel_error\": %.2e}\n",
+                        "\"residual\": %.2e, \"solve_s\": %.4f, \"setup_s\": %.4f, \"p_rel_error\": %.2e",
                         c.name.c_str(), c.tol, n, rep.iterations, rep.relative_residual, median(total),
                         median(setup), err);
+            if (c.solver == "jacobi-pcg") jacobi_at.push_back({c.tol, {median(total), rep.iterations}});
+            if (c.solver == "amg-pcg" && !jacobi_at.empty() && jacobi_at.back().first == c.tol) {
+                // What this hierarchy could give against Jacobi-PCG over a run that keeps it for
+                // 20 solves (the setup shared out), and the most any preconditioner with its
+                // iterations could give: one product an iteration, the preconditioner free.
+                const auto [jt, jit] = jacobi_at.back().second;
+                const double iter_s = median(total) - median(setup);
+                std::printf(", \"ratio_reuse20\": %.2f, \"ratio_free_cycle\": %.2f",
+                            jt / (iter_s + median(setup) / 20), double(jit) / rep.iterations);
+            }
+            std::printf("}\n");
+            std::fflush(stdout);
+        }
+        // Eigen's own CG with its diagonal preconditioner on the same system, the kind of
+        // Jacobi-PCG the fast-solver issue measured its starting point with: how much of a
+        // ratio is the reference's implementation rather than the preconditioner.
+        for (double tol : {1e-9, 1e-6}) {
+            Eigen::SparseMatrix<Real, Eigen::RowMajor, int> E(n, n);
+            {
+                std::vector<Eigen::Triplet<Real, int>> t;
+                t.reserve(static_cast<std::size_t>(A.nnz()));
+                for (Index i = 0; i < n; ++i)
+                    for (Index k = A.row_ptr[i]; k < A.row_ptr[i + 1]; ++k) t.emplace_back(i, A.col[k], A.val[k]);
+                E.setFromTriplets(t.begin(), t.end());
+            }
+            Eigen::ConjugateGradient<decltype(E), Eigen::Lower | Eigen::Upper, Eigen::DiagonalPreconditioner<Real>> cg;
+            cg.setTolerance(tol);
+            cg.setMaxIterations(100000);
+            cg.compute(E);
+            const Eigen::Map<const Eigen::VectorXd> bv(b.data(), n);
+            std::vector<double> total;
+            Eigen::VectorXd x;
+            for (int r = 0; r < repeat; ++r) {
+                const auto t0 = std::chrono::steady_clock::now();
+                x = cg.solve(bv);
+                total.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+            }
+            const Eigen::Map<const Eigen::VectorXd> rv(ref.data(), n);
+            std::printf("{\"case\": \"eigen ConjugateGradient, diagonal\", \"tolerance\": %g, \"unknowns\": %d, "
+                        "\"iterations\": %d, \"residual\": %.2e, \"solve_s\": %.4f, \"p_rel_error\": %.2e}\n",
+                        tol, n, static_cast<int>(cg.iterations()), (bv - E * x).norm() / bv.norm(), median(total),
+                        (x - rv).norm() / rv.norm());
             std::fflush(stdout);
         }
     } catch (const std::exception& e) {
