@@ -154,7 +154,11 @@ int main(int argc, char** argv) {
                 o = base; o.drop = drop;
                 cases.push_back({"amg HMIS th0.25 drop" + std::to_string(drop).substr(0, 4), "amg-pcg", o, tol});
                 o.agg_num_levels = 1;
-                cases.push_back({"amg HMIS th0.25 agg1 drop" + std::to_string(drop).substr(0, 4), "amg-pcg", o, tol});
+                // drop 0.3 with one aggressive level is the default's hierarchy: a repeat of it,
+                // which shows the bench's own noise
+                cases.push_back({"amg HMIS th0.25 agg1 drop" + std::to_string(drop).substr(0, 4) +
+                                     (drop == 0.3 ? " (= default)" : ""),
+                                 "amg-pcg", o, tol});
             }
         }
         // Jacobi-PCG's time and iterations at each tolerance, for the AMG cases' bounds below
@@ -195,18 +199,20 @@ int main(int argc, char** argv) {
             std::printf("}\n");
             std::fflush(stdout);
         }
-        // Eigen's own CG with its diagonal preconditioner on the same system, the kind of
-        // Jacobi-PCG the fast-solver issue measured its starting point with: how much of a
-        // ratio is the reference's implementation rather than the preconditioner.
+        // Eigen's own CG with its diagonal preconditioner on the same system: a widely used
+        // Jacobi-PCG, to show that the reference the AMG cases' ratios are taken against is not
+        // a slow one (the issue's starting point used Eigen).
+        // Eigen's sparse product runs on its OpenMP threads (this bench is built with OpenMP),
+        // its dot products and vector updates on one.
+        Eigen::SparseMatrix<Real, Eigen::RowMajor, int> E(n, n);
+        {
+            std::vector<Eigen::Triplet<Real, int>> t;
+            t.reserve(static_cast<std::size_t>(A.nnz()));
+            for (Index i = 0; i < n; ++i)
+                for (Index k = A.row_ptr[i]; k < A.row_ptr[i + 1]; ++k) t.emplace_back(i, A.col[k], A.val[k]);
+            E.setFromTriplets(t.begin(), t.end());
+        }
         for (double tol : {1e-9, 1e-6}) {
-            Eigen::SparseMatrix<Real, Eigen::RowMajor, int> E(n, n);
-            {
-                std::vector<Eigen::Triplet<Real, int>> t;
-                t.reserve(static_cast<std::size_t>(A.nnz()));
-                for (Index i = 0; i < n; ++i)
-                    for (Index k = A.row_ptr[i]; k < A.row_ptr[i + 1]; ++k) t.emplace_back(i, A.col[k], A.val[k]);
-                E.setFromTriplets(t.begin(), t.end());
-            }
             Eigen::ConjugateGradient<decltype(E), Eigen::Lower | Eigen::Upper, Eigen::DiagonalPreconditioner<Real>> cg;
             cg.setTolerance(tol);
             cg.setMaxIterations(100000);
@@ -221,9 +227,9 @@ int main(int argc, char** argv) {
             }
             const Eigen::Map<const Eigen::VectorXd> rv(ref.data(), n);
             std::printf("{\"case\": \"eigen ConjugateGradient, diagonal\", \"tolerance\": %g, \"unknowns\": %d, "
-                        "\"iterations\": %d, \"residual\": %.2e, \"solve_s\": %.4f, \"p_rel_error\": %.2e}\n",
-                        tol, n, static_cast<int>(cg.iterations()), (bv - E * x).norm() / bv.norm(), median(total),
-                        (x - rv).norm() / rv.norm());
+                        "\"converged\": %s, \"iterations\": %d, \"residual\": %.2e, \"solve_s\": %.4f, \"p_rel_error\": %.2e}\n",
+                        tol, n, cg.info() == Eigen::Success ? "true" : "false", static_cast<int>(cg.iterations()),
+                        (bv - E * x).norm() / bv.norm(), median(total), (x - rv).norm() / rv.norm());
             std::fflush(stdout);
         }
     } catch (const std::exception& e) {
