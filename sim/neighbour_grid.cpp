@@ -14,6 +14,43 @@
 
 namespace isph {
 
+namespace detail {
+
+// longer rows (3D, about 250; counting ranks would take m^2 compares): a least-significant-digit
+// radix sort by bytes, as many as the span of the row's indices has; no comparisons to mispredict
+std::span<const Index> radix_ascending(std::span<Index> v) {
+    thread_local std::vector<Index> tmp;
+    const std::size_t m = v.size();
+    if (m == 0) return v;
+    if (tmp.size() < m) tmp.resize(2 * m);
+    // the digits of x - lo: a row's indices span less than the largest index (a fluid row far
+    // from the walls, a few layers of the lattice), so often one byte fewer
+    Index lo = v[0], hi = v[0];
+    for (const Index x : v) {
+        lo = std::min(lo, x);
+        hi = std::max(hi, x);
+    }
+    const auto span = static_cast<std::uint32_t>(hi - lo);
+    Index* a = v.data();
+    Index* b = tmp.data();
+    for (int shift = 0; shift < 32 && (shift == 0 || (span >> shift) > 0); shift += 8) {
+        std::array<Index, 256> count{};
+        auto digit = [&](Index x) { return (static_cast<std::uint32_t>(x - lo) >> shift) & 255; };
+        for (std::size_t q = 0; q < m; ++q) ++count[digit(a[q])];
+        Index sum = 0;
+        for (Index& c : count) {
+            const Index here = c;
+            c = sum;
+            sum += here;
+        }
+        for (std::size_t q = 0; q < m; ++q) b[count[digit(a[q])]++] = a[q];
+        std::swap(a, b);
+    }
+    return {a, m};
+}
+
+}  // namespace detail
+
 namespace {
 
 /// The values of v (distinct) in ascending order. Up to 128 of them (a 2D row) by rank: each
@@ -49,38 +86,6 @@ ISPH_CLONES void rank_into(
         for (std::size_t l = 0; l < kRankPad; ++l) rank[b + l] = acc[l];
     }
     for (Index q = 0; q < m; ++q) out[rank[q]] = v[q];
-}
-
-// longer rows (3D, about 250; counting ranks would take m^2 compares): a least-significant-digit
-// radix sort by bytes, as many as the span of the row's indices has; no comparisons to mispredict
-std::span<const Index> radix_ascending(std::span<Index> v) {
-    thread_local std::vector<Index> tmp;
-    const std::size_t m = v.size();
-    if (tmp.size() < m) tmp.resize(2 * m);
-    // the digits of x - lo: a row's indices span less than the largest index (a fluid row far
-    // from the walls, a few layers of the lattice), so often one byte fewer
-    Index lo = v[0], hi = v[0];
-    for (const Index x : v) {
-        lo = std::min(lo, x);
-        hi = std::max(hi, x);
-    }
-    const auto span = static_cast<std::uint32_t>(hi - lo);
-    Index* a = v.data();
-    Index* b = tmp.data();
-    for (int shift = 0; shift < 32 && (shift == 0 || (span >> shift) > 0); shift += 8) {
-        std::array<Index, 256> count{};
-        auto digit = [&](Index x) { return (static_cast<std::uint32_t>(x - lo) >> shift) & 255; };
-        for (std::size_t q = 0; q < m; ++q) ++count[digit(a[q])];
-        Index sum = 0;
-        for (Index& c : count) {
-            const Index here = c;
-            c = sum;
-            sum += here;
-        }
-        for (std::size_t q = 0; q < m; ++q) b[count[digit(a[q])]++] = a[q];
-        std::swap(a, b);
-    }
-    return {a, m};
 }
 
 // How many of the candidates xs[kb, ke) (ids[kb, ke)) lie within the support of xi, i itself
@@ -119,7 +124,7 @@ ISPH_CLONES void kernel_of_row(const typename QuinticKernel<D>::Pairwise& kernel
 
 std::span<const Index> ascending(std::span<Index> v) {
     const Index m = static_cast<Index>(v.size());
-    if (m > kRankMax) return radix_ascending(v);
+    if (m > kRankMax) return detail::radix_ascending(v);
     thread_local std::vector<Index> out(kRankMax), rank(kRankMax + kRankPad);
     const Index padded = static_cast<Index>((v.size() + kRankPad - 1) / kRankPad * kRankPad);
     rank_into(v.data(), m, padded, rank.data(), out.data());

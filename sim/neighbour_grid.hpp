@@ -68,4 +68,12 @@ template <int D>
 void build_neighbours(std::span<const Vec<D>> x, const QuinticKernel<D>& kernel, CellGrid<D>& grid,
                       NeighbourList<D>& nbrs);
 
+namespace detail {
+/// The non-negative values of v in ascending order, sorted in place by bytes (least significant
+/// first, as many bytes as the span max - min needs); the result is v itself or a thread-local
+/// buffer. The search's sort of long (3D) rows, declared here so that spans no scene's rows reach
+/// (more than 2^24) can be tested.
+std::span<const Index> radix_ascending(std::span<Index> v);
+}  // namespace detail
+
 }  // namespace isph

@@ -8,8 +8,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <random>
+#include <span>
 #include <vector>
 
 namespace isph {
@@ -155,6 +157,31 @@ TEST(NeighbourGrid, RowsOfLargeIndicesComeOutAscending) {
     }
     EXPECT_GT(longest, 128u);  // the radix path ran
     EXPECT_GT(spanning, 100u);  // on rows that need the third byte
+}
+
+// The long rows' byte sort, on spans no scene's rows reach: 1, 2, 3 and 4 bytes of max - min
+// (the fourth needs a span over 2^24, 16.7 million indices apart), from a low of 0 and from
+// high in the index range, with repeats and in a shuffled order; std::sort is the reference.
+TEST(NeighbourGrid, RadixSortOrdersRowsOfEverySpan) {
+    std::mt19937 rng(5);
+    const std::vector<std::uint32_t> spans{200, 60000, 16000000, 20000000, 2147483647u};
+    for (const std::uint32_t span : spans) {
+        for (const Index lo : {Index{0}, static_cast<Index>(2147483647u - span)}) {
+            std::uniform_int_distribution<Index> pick(lo, static_cast<Index>(lo + span));
+            std::vector<Index> v{lo, static_cast<Index>(lo + span)};  // the span's two ends
+            for (int q = 0; q < 298; ++q) v.push_back(pick(rng));
+            for (int q = 0; q < 10; ++q) v.push_back(v[static_cast<std::size_t>(q * 7)]);  // repeats
+            std::shuffle(v.begin(), v.end(), rng);
+            std::vector<Index> want = v;
+            std::sort(want.begin(), want.end());
+            const std::span<const Index> got = detail::radix_ascending(v);
+            EXPECT_EQ(std::vector<Index>(got.begin(), got.end()), want) << "span " << span << " from " << lo;
+        }
+    }
+    std::vector<Index> one{42};
+    EXPECT_EQ(detail::radix_ascending(one)[0], 42);
+    std::vector<Index> none;
+    EXPECT_TRUE(detail::radix_ascending(none).empty());
 }
 
 TEST(NeighbourGrid, IsolatedParticlesHaveEmptyRows) {
