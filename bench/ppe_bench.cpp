@@ -10,7 +10,6 @@
 #include <cstdio>
 #include <iostream>
 #include <string>
-#include <utility>
 #include <vector>
 
 #include <Eigen/IterativeLinearSolvers>
@@ -161,8 +160,10 @@ int main(int argc, char** argv) {
                                  "amg-pcg", o, tol});
             }
         }
-        // Jacobi-PCG's time and iterations at each tolerance, for the AMG cases' bounds below
-        std::vector<std::pair<double, std::pair<double, int>>> jacobi_at;
+        // Jacobi-PCG's time and iterations at the tolerance of the cases that follow it, for
+        // the AMG cases' bounds below
+        double jacobi_s = 0;
+        int jacobi_it = 0;
         for (const Case& c : cases) {
             std::vector<double> total, setup;
             SolveReport rep;
@@ -186,24 +187,25 @@ int main(int argc, char** argv) {
                         "\"residual\": %.2e, \"solve_s\": %.4f, \"setup_s\": %.4f, \"p_rel_error\": %.2e",
                         c.name.c_str(), c.tol, n, rep.iterations, rep.relative_residual, median(total),
                         median(setup), err);
-            if (c.solver == "jacobi-pcg") jacobi_at.push_back({c.tol, {median(total), rep.iterations}});
-            if (c.solver == "amg-pcg" && !jacobi_at.empty() && jacobi_at.back().first == c.tol) {
+            if (c.solver == "jacobi-pcg") {
+                jacobi_s = median(total);
+                jacobi_it = rep.iterations;
+            }
+            if (c.solver == "amg-pcg" && jacobi_it > 0) {
                 // What this hierarchy could give against Jacobi-PCG over a run that keeps it for
                 // 20 solves (the setup shared out), and the most any preconditioner with its
                 // iterations could give: one product an iteration, the preconditioner free.
-                const auto [jt, jit] = jacobi_at.back().second;
                 const double iter_s = median(total) - median(setup);
                 std::printf(", \"ratio_reuse20\": %.2f, \"ratio_free_cycle\": %.2f",
-                            jt / (iter_s + median(setup) / 20), double(jit) / rep.iterations);
+                            jacobi_s / (iter_s + median(setup) / 20), double(jacobi_it) / rep.iterations);
             }
             std::printf("}\n");
             std::fflush(stdout);
         }
         // Eigen's own CG with its diagonal preconditioner on the same system: a widely used
         // Jacobi-PCG, to show that the reference the AMG cases' ratios are taken against is not
-        // a slow one (the starting point used Eigen).
-        // Eigen's sparse product runs on its OpenMP threads (this bench is built with OpenMP),
-        // its dot products and vector updates on one.
+        // a slow one (the starting point used Eigen). Its sparse product runs on its
+        // OpenMP threads (this bench is built with OpenMP), its vector operations on one.
         Eigen::SparseMatrix<Real, Eigen::RowMajor, int> E(n, n);
         {
             std::vector<Eigen::Triplet<Real, int>> t;
