@@ -163,7 +163,8 @@ void fill_row_kernel(const NeighbourList<D>& nb, Index i, RowKernelCache& c) {
 
 template <int D>
 void build_neighbours(std::span<const Vec<D>> x, const QuinticKernel<D>& kernel, CellGrid<D>& grid,
-                      NeighbourList<D>& nbrs, std::span<const std::uint8_t> has_row) {
+                      NeighbourList<D>& nbrs, std::span<const std::uint8_t> has_row,
+                      std::span<const std::uint8_t> apart) {
     const Index n = static_cast<Index>(x.size());
     const Real rc = kernel.support();
     nbrs.offset.assign(static_cast<std::size_t>(n) + 1, 0);
@@ -249,10 +250,34 @@ void build_neighbours(std::span<const Vec<D>> x, const QuinticKernel<D>& kernel,
 
     // pass 1 counts, pass 2 fills each row in place (no per-thread copy of the list: the pair
     // list is the largest array of a run, so it exists once)
+    const ScanCandidates scan = scan_candidates_for_this_cpu<D>();
+    // row i's candidates within reach into js (in grid order); of a particle marked apart, only
+    // the unmarked ones
+    auto candidates = [&](Index i, std::vector<Index>& js) {
+        const Vec<D> xi = x[i];
+        Index m = 0;
+        cell_rows(i, [&](Index kb, Index ke) {
+            const std::size_t room = static_cast<std::size_t>(m + ke - kb) +
+                                     std::max(kRankPad, static_cast<std::size_t>(kScanPad));
+            if (js.size() < room) js.resize(2 * room);
+            m += scan(grid.x_sorted.data()->data(), grid.sorted.data(), kb, ke, xi.data(), i, rc2,
+                      js.data() + m);
+        });
+        if (apart.empty() || !apart[i]) return m;
+        Index kept = 0;
+        for (Index q = 0; q < m; ++q)
+            if (!apart[js[q]]) js[kept++] = js[q];
+        return kept;
+    };
     std::vector<Index> count(static_cast<std::size_t>(n));
     for_each_index(n, [&](Index i) {
         if (!has_row.empty() && !has_row[i]) {
             count[i] = 0;
+            return;
+        }
+        if (!apart.empty() && apart[i]) {
+            thread_local std::vector<Index> js;
+            count[i] = candidates(i, js);
             return;
         }
         const Vec<D> xi = x[i];
@@ -275,7 +300,6 @@ void build_neighbours(std::span<const Vec<D>> x, const QuinticKernel<D>& kernel,
     nbrs.kernel = typename QuinticKernel<D>::Pairwise(kernel);
     nbrs.build = next_build();
     std::atomic<bool> miscounted{false};
-    const ScanCandidates scan = scan_candidates_for_this_cpu<D>();
     for_each_index(n, [&](Index i) {
         // the row's candidates within reach (scan_candidates, in grid order), its j ascending (a
         // small int sort), then the row into the list and its kernel values in that order
@@ -285,14 +309,7 @@ void build_neighbours(std::span<const Vec<D>> x, const QuinticKernel<D>& kernel,
             return;
         }
         const Vec<D> xi = x[i];
-        Index m = 0;
-        cell_rows(i, [&](Index kb, Index ke) {
-            const std::size_t room = static_cast<std::size_t>(m + ke - kb) +
-                                     std::max(kRankPad, static_cast<std::size_t>(kScanPad));
-            if (js.size() < room) js.resize(2 * room);
-            m += scan(grid.x_sorted.data()->data(), grid.sorted.data(), kb, ke, xi.data(), i, rc2,
-                      js.data() + m);
-        });
+        const Index m = candidates(i, js);
         if (m != count[i]) {  // cannot happen (the same test); a row never overruns its place
             miscounted = true;
             return;
@@ -329,8 +346,10 @@ void build_neighbours(std::span<const Vec<D>> x, const QuinticKernel<D>& kernel,
 template void fill_row_kernel<2>(const NeighbourList<2>&, Index, RowKernelCache&);
 template void fill_row_kernel<3>(const NeighbourList<3>&, Index, RowKernelCache&);
 template void build_neighbours<2>(std::span<const Vec<2>>, const QuinticKernel<2>&, CellGrid<2>&,
-                                  NeighbourList<2>&, std::span<const std::uint8_t>);
+                                  NeighbourList<2>&, std::span<const std::uint8_t>,
+                                  std::span<const std::uint8_t>);
 template void build_neighbours<3>(std::span<const Vec<3>>, const QuinticKernel<3>&, CellGrid<3>&,
-                                  NeighbourList<3>&, std::span<const std::uint8_t>);
+                                  NeighbourList<3>&, std::span<const std::uint8_t>,
+                                  std::span<const std::uint8_t>);
 
 }  // namespace isph

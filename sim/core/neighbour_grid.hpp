@@ -132,10 +132,12 @@ struct CellGrid {
 /// Builds the neighbour list of all particles within the kernel support. `has_row` (empty: all)
 /// says which particles get their row; the others are neighbours only, with an empty row (over
 /// several ranks: the ghosts beyond the support of every owned particle, whose own sums no
-/// owned value reads).
+/// owned value reads). The row of a particle marked in `apart` (empty: none) leaves out the other
+/// marked particles, and theirs it (the walls' rows, when no stage sums a wall over walls).
 template <int D>
 void build_neighbours(std::span<const Vec<D>> x, const QuinticKernel<D>& kernel, CellGrid<D>& grid,
-                      NeighbourList<D>& nbrs, std::span<const std::uint8_t> has_row = {});
+                      NeighbourList<D>& nbrs, std::span<const std::uint8_t> has_row = {},
+                      std::span<const std::uint8_t> apart = {});
 
 namespace detail {
 /// The non-negative values of v in ascending order, sorted in place by bytes (least significant

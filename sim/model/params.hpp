@@ -177,6 +177,10 @@ struct Params {
     // In 2D the peak gains little from it and the extra assembly costs time (bench/README.md,
     // "Memory of the 3D torpedo")
     bool free_matrix_during_amg_setup = D == 3;
+    // false: a wall's neighbour row leaves out the other walls whenever no stage reads a wall
+    // summed over walls (walls_apart() in sim/step/particle_geometry.cpp), which leaves every bit
+    // of a run as it was; true keeps them (a test compares the two)
+    bool keep_wall_wall_pairs = false;
     // bodies: in the PPE a body particle below the waterline carries the fluid's hydrostatic
     // gradient (gravity rho0/rho_b g, none above the waterline) and the body's own weight is
     // applied in the rigid update; false: the paper's passive solid, whose pressure grows with

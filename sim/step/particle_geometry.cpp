@@ -7,11 +7,30 @@
 
 namespace isph {
 
+namespace {
+
+template <int D>
+bool walls_apart(const Params<D>& prm) {
+    // Under the mirror rule a wall is no PPE unknown, and the corrected gradient does not read
+    // its summation density (the symmetric form of eq. 2.12 does). What reads a wall's row then
+    // reads only its fluid and solid neighbours: the near-surface band, the walls' pressure for
+    // output, and its density, divergence and surface flag, which no stage reads. Leaving the
+    // walls out of each other's rows drops the wall-wall pairs, most of a tank's wall rows.
+    return !prm.keep_wall_wall_pairs && prm.wall_pressure == WallPressure::MirrorNeumann &&
+           prm.gradient == GradientForm::CorrectedDifference;
+}
+
+}  // namespace
+
 template <int D>
 Real find_neighbours(const Params<D>& prm, const Particles<D>& pa, StepWorkspace<D>& ws) {
     ws.nbrs.store_kernel = prm.store_pair_kernel;
+    ws.wall_flags.clear();
+    if (walls_apart(prm))
+        for (const Kind k : pa.kind) ws.wall_flags.push_back(k == Kind::Wall);
     build_neighbours<D>(pa.x, prm.kernel, ws.grid, ws.nbrs,
-                        ws.ranks ? ws.ranks->rows_needed() : std::span<const std::uint8_t>{});
+                        ws.ranks ? ws.ranks->rows_needed() : std::span<const std::uint8_t>{},
+                        ws.wall_flags);
     return closest_pair<D>(pa, ws.nbrs);
 }
 

@@ -20,6 +20,7 @@ template <int D>
 struct StepWorkspace {
     CellGrid<D> grid;
     NeighbourList<D> nbrs;
+    std::vector<std::uint8_t> wall_flags;    // 1: a wall, when walls are apart (n or 0)
     std::vector<Real> rho;                   // summation density, eq. (2.8) [kg/m^3] (n)
     std::vector<Real> div_r;                 // position divergence [-] (n)
     std::vector<std::uint8_t> surface;       // 1: free-surface particle, P = 0 (n)

@@ -20,11 +20,12 @@ namespace {
 
 template <int D>
 void expect_matches_brute_force(const std::vector<Vec<D>>& x, const QuinticKernel<D>& k,
-                                bool check_sort_paths = true, bool store_kernel = true) {
+                                bool check_sort_paths = true, bool store_kernel = true,
+                                const std::vector<std::uint8_t>& apart = {}) {
     CellGrid<D> grid;
     NeighbourList<D> nb;
     nb.store_kernel = store_kernel;
-    build_neighbours<D>(x, k, grid, nb);
+    build_neighbours<D>(x, k, grid, nb, {}, apart);
     EXPECT_EQ(nb.w.size(), store_kernel ? nb.j.size() : 0u);
     const Index n = static_cast<Index>(x.size());
     ASSERT_EQ(nb.rows(), n);
@@ -34,7 +35,9 @@ void expect_matches_brute_force(const std::vector<Vec<D>>& x, const QuinticKerne
     for (Index i = 0; i < n; ++i) {
         std::vector<Index> want;
         for (Index j = 0; j < n; ++j)
-            if (j != i && (x[i] - x[j]).squaredNorm() < rc2) want.push_back(j);
+            if (j != i && (x[i] - x[j]).squaredNorm() < rc2 &&
+                (apart.empty() || !(apart[i] && apart[j])))
+                want.push_back(j);
         const std::vector<Index> got(nb.j.begin() + nb.begin(i), nb.j.begin() + nb.end(i));
         ASSERT_EQ(got, want) << "row " << i;
         longest = std::max(longest, got.size());
@@ -87,6 +90,22 @@ TEST(NeighbourGrid, TwoDimensionalRowsMatchBruteForce) {
 TEST(NeighbourGrid, ThreeDimensionalRowsMatchBruteForce) {
     const Real d0 = 0.01;
     expect_matches_brute_force<3>(jittered_cloud<3>(14, d0, 5), QuinticKernel<3>{1.3 * d0});
+}
+
+// particles marked `apart` (the walls, when no stage sums a wall over walls) leave each other
+// out of their rows and keep every other pair: in both sort paths, about half marked
+TEST(NeighbourGrid, MarkedParticlesLeaveEachOtherOut) {
+    const Real d0 = 0.01;
+    auto marks = [](std::size_t n, std::uint32_t seed) {
+        std::mt19937 g(seed);
+        std::vector<std::uint8_t> a(n);
+        for (std::uint8_t& m : a) m = g() % 2;
+        return a;
+    };
+    const std::vector<Vec<2>> x2 = jittered_cloud<2>(40, d0, 3);
+    expect_matches_brute_force<2>(x2, QuinticKernel<2>{1.3 * d0}, true, true, marks(x2.size(), 1));
+    const std::vector<Vec<3>> x3 = jittered_cloud<3>(14, d0, 5);
+    expect_matches_brute_force<3>(x3, QuinticKernel<3>{1.3 * d0}, true, false, marks(x3.size(), 2));
 }
 
 // Points on spheres (circles in 2D) of radius just below, at and just above the support around a

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "run_scene.hpp"
 #include "stage_scene.hpp"
 
 namespace isph {
@@ -154,6 +155,50 @@ TEST(ParticleGeometry, SurfaceOfAFreeBlockIsItsOuterRing) {
         const int c = column(sc.x(i)), r = row(sc.x(i));
         const int depth = std::min({c, 39 - c, r, 19 - r});
         EXPECT_EQ(sc.ws.near_surface[i] != 0, depth <= 2) << "column " << c << ", row " << r;
+    }
+}
+
+// the pairs of two walls in the list (rows of walls that list walls)
+template <int D>
+std::size_t wall_wall_pairs(const Particles<D>& pa, const NeighbourList<D>& nb) {
+    std::size_t c = 0;
+    for (Index i = 0; i < static_cast<Index>(pa.size()); ++i)
+        if (pa.kind[i] == Kind::Wall)
+            for (Index k = nb.begin(i); k < nb.end(i); ++k) c += pa.kind[nb.j[k]] == Kind::Wall;
+    return c;
+}
+
+// Under the stabilised preset the walls leave each other out of their rows (walls_apart in
+// sim/step/particle_geometry.cpp): no stage reads those pairs, so a run ends in the same bits as
+// with them (Params::keep_wall_wall_pairs), walls' output pressures included. A paddle (a
+// moving wall) and a beach (a slope) in a short tank, and a floating box between tank walls.
+TEST(ParticleGeometry, WallRowsWithoutWallsChangeNoBit) {
+    struct Case {
+        std::string scene;
+        std::vector<std::string> sets;
+        Real t;
+    };
+    const std::vector<Case> cases = {
+        {"wave_paddle.json",
+         {"d0=0.02", "wave.H_over_d=0.4", "domain.max=[2.3, 1.6]", "fluid.0.box.max=[2.0, 0.3]",
+          "walls.0.max=[2.0, 1.2]", "walls.1.min=[1.7, 0.0]", "walls.1.max=[2.0, 1.0]",
+          "walls.1.toe_x=1.7", "probes=[]", "figure.times=[0.3]"},
+         0.3},
+        {"floating_box.json", {"d0=0.02", "figure.times=[0.2]"}, 0.2}};
+    for (const Case& c : cases) {
+        test::Run2 apart(c.scene, c.sets), full(c.scene, c.sets);
+        full.prm.keep_wall_wall_pairs = true;
+        apart.run_to(c.t);
+        full.run_to(c.t);
+        EXPECT_EQ(test::state_hash<2>(apart.s), test::state_hash<2>(full.s)) << c.scene;
+        // the same last positions: the lists differ by the wall-wall pairs exactly
+        const std::size_t ww = wall_wall_pairs<2>(full.s.particles, full.ws.nbrs);
+        EXPECT_EQ(wall_wall_pairs<2>(apart.s.particles, apart.ws.nbrs), 0u) << c.scene;
+        EXPECT_EQ(full.ws.nbrs.j.size() - apart.ws.nbrs.j.size(), ww) << c.scene;
+        std::printf("[ measure ] %s to %.1f s: %zu pairs, %zu of them wall-wall (%.0f%%)\n",
+                    c.scene.c_str(), c.t, full.ws.nbrs.j.size(), ww,
+                    100.0 * ww / full.ws.nbrs.j.size());
+        EXPECT_GT(ww, full.ws.nbrs.j.size() / 10) << c.scene;  // a tenth of the pairs at least
     }
 }
 

@@ -5,6 +5,7 @@
 #include <omp.h>
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <string>
 
@@ -251,6 +252,31 @@ TEST(Solver3D, OneAndTwoThreadsGiveTheSameState) {
     }
     omp_set_num_threads(saved);
     EXPECT_EQ(hash[0], hash[1]);
+}
+
+// The walls' rows without the other walls (sim/step/particle_geometry.cpp, walls_apart): the
+// cylinder's entry through the impact ends in the same bits as with the wall-wall pairs
+// (Params::keep_wall_wall_pairs), and the list is smaller by exactly those pairs
+TEST(Solver3D, WallRowsWithoutWallsChangeNoBit) {
+    Run3 apart(cylinder_scene()), full(cylinder_scene());
+    full.prm.keep_wall_wall_pairs = true;
+    apart.run_to(0.035);
+    full.run_to(0.035);
+    EXPECT_EQ(state_hash<3>(apart.s), state_hash<3>(full.s));
+    const Particles<3>& pa = full.s.particles;
+    std::size_t ww = 0, ww_apart = 0;
+    for (Index i = 0; i < static_cast<Index>(pa.size()); ++i) {
+        if (pa.kind[i] != Kind::Wall) continue;
+        for (Index k = full.ws.nbrs.begin(i); k < full.ws.nbrs.end(i); ++k)
+            ww += pa.kind[full.ws.nbrs.j[k]] == Kind::Wall;
+        for (Index k = apart.ws.nbrs.begin(i); k < apart.ws.nbrs.end(i); ++k)
+            ww_apart += pa.kind[apart.ws.nbrs.j[k]] == Kind::Wall;
+    }
+    EXPECT_EQ(ww_apart, 0u);
+    EXPECT_EQ(full.ws.nbrs.j.size() - apart.ws.nbrs.j.size(), ww);
+    std::printf("[ measure ] %zu pairs, %zu of them wall-wall (%.0f%%)\n", full.ws.nbrs.j.size(),
+                ww, 100.0 * ww / full.ws.nbrs.j.size());
+    EXPECT_GT(ww, full.ws.nbrs.j.size() / 10);
 }
 
 }  // namespace
