@@ -46,11 +46,19 @@ render::BodyOutlines body_outlines(const Params<D>& prm, const SimState<D>& s) {
 
 }  // namespace
 
+// In 3D the GL context (llvmpipe's own memory and the view's supersampled target, about 100 MB
+// at 1280 x 720) is made for each frame and let go after it: between frames the step's pairs and
+// PPE matrix take its place on the heap, instead of standing on top of it (bench/README.md,
+// "Memory of the 3D torpedo"). 2D keeps one context: its frames are cheap and many.
 template <int D>
 FrameRender<D>::FrameRender(const SceneSpec& spec, bool enabled) : spec_(spec) {
     if (!enabled) return;
     settings_ = render::frame_settings(spec);
     renderer_ = std::make_unique<render::GlRenderer>(settings_.width, settings_.height);
+    enabled_ = true;
+    width_ = renderer_->width();
+    height_ = renderer_->height();
+    renderer_string_ = renderer_->renderer_string();
 }
 
 template <int D>
@@ -58,23 +66,25 @@ FrameRender<D>::~FrameRender() = default;
 
 template <int D>
 int FrameRender<D>::width() const {
-    return renderer_->width();
+    return width_;
 }
 
 template <int D>
 int FrameRender<D>::height() const {
-    return renderer_->height();
+    return height_;
 }
 
 template <int D>
 std::string FrameRender<D>::renderer_string() const {
-    return renderer_ ? renderer_->renderer_string() : std::string();
+    return renderer_string_;
 }
 
 template <int D>
 const render::Image* FrameRender<D>::draw(const Params<D>& prm, const SimState<D>& s,
                                           OutputDensity<D>& density) {
-    if (!renderer_) return nullptr;
+    if (!enabled_) return nullptr;
+    if (!renderer_)
+        renderer_ = std::make_unique<render::GlRenderer>(settings_.width, settings_.height);
     std::span<const Real> rho;
     if (settings_.color_by == render::ColorBy::Density) rho = density.get(s.particles);
     // fixed on the first frame with a non-flat field, so colours compare across frames
@@ -89,6 +99,7 @@ const render::Image* FrameRender<D>::draw(const Params<D>& prm, const SimState<D
     if (!plot_area_ || !range_->fallback) plot_area_ = renderer_->layout(frame).plot_area;
     final_hash_ = render::image_hash(image_);
     hashes_.push_back(final_hash_);
+    if constexpr (D == 3) renderer_.reset();
     return &image_;
 }
 

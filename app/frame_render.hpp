@@ -30,7 +30,7 @@ class FrameRender {
     FrameRender(const SceneSpec& spec, bool enabled);
     ~FrameRender();
 
-    bool enabled() const { return renderer_ != nullptr; }
+    bool enabled() const { return enabled_; }
     /// The renderer's image size [px] (the scene's rounded up to even); enabled only.
     int width() const;
     int height() const;
@@ -55,6 +55,10 @@ class FrameRender {
    private:
     const SceneSpec& spec_;
     render::FrameSettings settings_;
+    bool enabled_ = false;
+    int width_ = 0, height_ = 0;
+    std::string renderer_string_;
+    // in 3D made for each frame and let go after it (FrameRender's constructor says why)
     std::unique_ptr<render::GlRenderer> renderer_;
     std::optional<render::PressureRange> range_;
     std::optional<render::PixelBox> plot_area_;

@@ -267,6 +267,8 @@ class Run {
 
     // output k at the current state: its frame, then every sink
     void write_outputs(int k) {
+        // a 3D frame's renderer (FrameRender) takes the place of the step's largest arrays
+        if (D == 3 && render_->enabled()) ws_.release_pairs_and_matrix();
         on_root([&] { write_output_files(k); });
         if (!root_) ++frames_;
     }

@@ -2,6 +2,7 @@
 // StepWorkspace<D>: scratch of one time step, reused between steps to keep allocations; never
 // part of the state (everything here is recomputed from SimState, the AMG hierarchy from
 // SimState::solver).
+#include <algorithm>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -41,6 +42,19 @@ struct StepWorkspace {
     std::vector<Vec<D>> collision_du;  // particle collision velocity change [m/s] (n)
     // the other ranks, when the simulation runs over several (sim/decomposed/); null on one
     RankCoupling<D>* ranks = nullptr;
+
+    /// Frees the pair list and the PPE matrix, the step's largest arrays, which the next step
+    /// makes again (stages 1 and 3): before a 3D frame, whose renderer would otherwise stand on
+    /// top of them.
+    void release_pairs_and_matrix() {
+        std::fill(nbrs.offset.begin(), nbrs.offset.end(), 0);  // every row empty
+        decltype(nbrs.j)().swap(nbrs.j);
+        decltype(nbrs.w)().swap(nbrs.w);
+        ppe.A.rows = 0;
+        ppe.A.row_ptr.assign(1, 0);
+        decltype(ppe.A.col)().swap(ppe.A.col);
+        decltype(ppe.A.val)().swap(ppe.A.val);
+    }
 
     /// The bodies' dry flags, or none in a scene without bodies (whose arrays stay empty).
     template <class Model>

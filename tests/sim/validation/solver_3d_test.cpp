@@ -279,5 +279,21 @@ TEST(Solver3D, WallRowsWithoutWallsChangeNoBit) {
     EXPECT_GT(ww, full.ws.nbrs.j.size() / 10);
 }
 
+// Before a 3D frame the app frees the step's pair list and PPE matrix (so that the renderer
+// takes their place, StepWorkspace::release_pairs_and_matrix): the next step makes them again
+// and the run goes on in the same bits, through the impact
+TEST(Solver3D, FreeingThePairsAndMatrixBetweenStepsChangesNoBit) {
+    Run3 freed(cylinder_scene()), kept(cylinder_scene());
+    for (const Real t : {0.01, 0.02, 0.03, 0.035}) {
+        freed.run_to(t);
+        kept.run_to(t);
+        freed.ws.release_pairs_and_matrix();
+        EXPECT_EQ(freed.ws.nbrs.j.capacity(), 0u);
+        EXPECT_EQ(freed.ws.ppe.A.val.capacity(), 0u);
+    }
+    EXPECT_EQ(state_hash<3>(freed.s), state_hash<3>(kept.s));
+    EXPECT_GT(kept.ws.ppe.A.val.size(), 0u);
+}
+
 }  // namespace
 }  // namespace isph
