@@ -197,8 +197,13 @@ def make_sheet(out_dir, out_png):
         raise SheetError(f"{os.path.join(out_dir, 'run.json')}: no 'figure' block (add one to the scene: docs/scenes.md#figure)")
     times = fig_spec["times"]
     end = run.get("end_time")
+    if run.get("status") == "diverged" and run.get("simulated_time") is not None:
+        # a run that stopped with a diagnosis kept its frames: the panels it reached, and the
+        # title says where it stopped (run.json's message says why)
+        end = min(end, run["simulated_time"]) if end is not None else run["simulated_time"]
+        fig_spec = dict(fig_spec, title=f"{fig_spec['title']} (the run stopped at t = {end:.3f} s)")
     if end is not None and any(t > end * (1 + 1e-12) for t in times):
-        # a run cut short on purpose (--end-time): the panels it reached
+        # a run cut short on purpose (--end-time), or stopped: the panels it reached
         dropped = [t for t in times if t > end * (1 + 1e-12)]
         times = [t for t in times if t <= end * (1 + 1e-12)]
         print(f"sheet.py: the run ended at {end} s; leaving out the panels at {dropped} s", file=sys.stderr)

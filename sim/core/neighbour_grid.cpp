@@ -166,6 +166,9 @@ void build_neighbours(std::span<const Vec<D>> x, const QuinticKernel<D>& kernel,
                       NeighbourList<D>& nbrs, std::span<const std::uint8_t> has_row,
                       std::span<const std::uint8_t> apart) {
     const Index n = static_cast<Index>(x.size());
+    if ((!has_row.empty() && has_row.size() != x.size()) ||
+        (!apart.empty() && apart.size() != x.size()))
+        throw std::invalid_argument("neighbour search: a mask's size is not the particle count");
     const Real rc = kernel.support();
     nbrs.offset.assign(static_cast<std::size_t>(n) + 1, 0);
     if (n == 0) {

@@ -78,4 +78,16 @@ line=$(/usr/bin/python3 "$src/scripts/sheet.py" "$work/run3d")
 echo "$line"
 [[ "$line" == *"4 panels"* ]] || { echo "FAIL: expected 4 panels in 3D"; exit 1; }
 check_sheet "$work/run3d/sheet.png" "3D sheet"
+# a run that stopped with a diagnosis keeps its frames: the sheet shows the panels it reached
+mkdir -p "$work/stopped"
+cp -r "$work/run3d/frames" "$work/stopped/"
+/usr/bin/python3 - "$work/run3d/run.json" "$work/stopped/run.json" <<'PY'
+import json, sys
+j = json.load(open(sys.argv[1]))
+j["status"], j["simulated_time"] = "diverged", 0.03
+json.dump(j, open(sys.argv[2], "w"))
+PY
+line=$(/usr/bin/python3 "$src/scripts/sheet.py" "$work/stopped" 2> "$work/err3.txt")
+[[ "$line" == *"2 panels"* ]] || { echo "FAIL: expected the 2 panels a run stopped at 0.03 s reached: $line"; exit 1; }
+grep -q "leaving out the panels at \[0.04, 0.06\]" "$work/err3.txt" || { echo "FAIL: no note of the panels left out"; cat "$work/err3.txt"; exit 1; }
 echo "sheet test passed"
