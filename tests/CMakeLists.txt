@@ -18,10 +18,30 @@ set(ISPH_TEST_DEFS ISPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ISPH_BINARY_DIR="${CM
 # target compiles them once, not once a file
 set(ISPH_TEST_PCH <gtest/gtest.h> <Eigen/Core> <Eigen/Dense> <cmath> <vector> <string> <algorithm>
     <filesystem>)
+# and the test files of one folder (a concern) build as one unity file: they share the project's
+# headers too, the larger part of a test file's compile time (bench/README.md, "The test files as
+# unity builds"). Each file keeps its helpers in a namespace named after the file
+# (isph::<file>::), so merging the files changes no name lookup. ISPH_UNITY_TESTS=OFF builds each
+# file alone, which checks that every file includes what it uses.
+option(ISPH_UNITY_TESTS "Build the test files of a folder as one unity file" ON)
+function(isph_unity_by_folder target)
+  if(NOT ISPH_UNITY_TESTS)
+    return()
+  endif()
+  set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
+  get_target_property(sources ${target} SOURCES)
+  foreach(source ${sources})
+    get_filename_component(folder ${source} DIRECTORY)
+    file(RELATIVE_PATH folder ${CMAKE_CURRENT_SOURCE_DIR} ${folder})
+    string(MAKE_C_IDENTIFIER "${target}_${folder}" group)
+    set_source_files_properties(${source} PROPERTIES UNITY_GROUP ${group})
+  endforeach()
+endfunction()
 if(ISPH_SIM_TESTS)
   add_executable(isph_sim_tests ${ISPH_SIM_TESTS})
   target_link_libraries(isph_sim_tests PRIVATE isph_sim GTest::gtest_main)
   target_precompile_headers(isph_sim_tests PRIVATE ${ISPH_TEST_PCH})
+  isph_unity_by_folder(isph_sim_tests)
   # the shared test helpers (run_scene.hpp, test_matrices.hpp) sit in tests/sim
   target_include_directories(isph_sim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/sim)
   target_compile_definitions(isph_sim_tests PRIVATE ${ISPH_TEST_DEFS})
@@ -31,6 +51,7 @@ if(ISPH_RENDER_TESTS)
   add_executable(isph_render_tests ${ISPH_RENDER_TESTS})
   target_link_libraries(isph_render_tests PRIVATE isph_render GTest::gtest_main)
   target_precompile_headers(isph_render_tests PRIVATE ${ISPH_TEST_PCH})
+  isph_unity_by_folder(isph_render_tests)
   target_compile_definitions(isph_render_tests PRIVATE ${ISPH_TEST_DEFS})
   gtest_discover_tests(isph_render_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endif()
@@ -38,6 +59,7 @@ if(ISPH_APP_TESTS)
   add_executable(isph_app_tests ${ISPH_APP_TESTS})
   target_link_libraries(isph_app_tests PRIVATE isph_app GTest::gtest_main)
   target_precompile_headers(isph_app_tests PRIVATE ${ISPH_TEST_PCH})
+  isph_unity_by_folder(isph_app_tests)
   target_compile_definitions(isph_app_tests PRIVATE ${ISPH_TEST_DEFS}
       ISPH_RENDER_EXE="$<TARGET_FILE:isph-render>"
       ISPH_COMPARE_EXE="$<TARGET_FILE:isph-compare>")
@@ -60,6 +82,7 @@ add_executable(isph_distributed_tests ${ISPH_DISTRIBUTED_TESTS})
 target_link_libraries(isph_distributed_tests PRIVATE isph_sim GTest::gtest)
 # the sim tests' precompiled headers: the same flags, definitions and headers
 target_precompile_headers(isph_distributed_tests REUSE_FROM isph_sim_tests)
+isph_unity_by_folder(isph_distributed_tests)
 target_include_directories(isph_distributed_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/sim)
 target_compile_definitions(isph_distributed_tests PRIVATE ${ISPH_TEST_DEFS})
 foreach(ranks 1 2 3)

@@ -20,7 +20,7 @@
 
 extern char** environ;
 
-namespace isph {
+namespace isph::checkpoint_test {
 namespace {
 
 namespace fs = std::filesystem;
@@ -332,4 +332,4 @@ TEST(Checkpoint, BlowUpStopsWithExitThreeKeepsFramesAndACheckpointThatReplaysIt)
 }
 
 }  // namespace
-}  // namespace isph
+}  // namespace isph::checkpoint_test

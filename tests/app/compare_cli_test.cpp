@@ -12,7 +12,7 @@
 #include "app_test_util.hpp"
 #include "render/png_writer.hpp"
 
-namespace isph {
+namespace isph::compare_cli_test {
 namespace {
 
 namespace fs = std::filesystem;
@@ -225,4 +225,4 @@ TEST_F(CompareCli, HelpExitsZero) {
 }
 
 }  // namespace
-}  // namespace isph
+}  // namespace isph::compare_cli_test

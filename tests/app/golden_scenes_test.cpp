@@ -22,7 +22,7 @@
 #include "render/image_hash.hpp"
 #include "render/png_writer.hpp"
 
-namespace isph {
+namespace isph::golden_scenes_test {
 namespace {
 
 namespace fs = std::filesystem;
@@ -153,4 +153,4 @@ INSTANTIATE_TEST_SUITE_P(Scenes, GoldenScenes,
                          [](const ::testing::TestParamInfo<std::string>& p) { return p.param; });
 
 }  // namespace
-}  // namespace isph
+}  // namespace isph::golden_scenes_test

@@ -7,7 +7,7 @@
 #include "app_test_util.hpp"
 #include "sim/scene/scene_loader.hpp"
 
-namespace isph {
+namespace isph::machine_limits_test {
 namespace {
 
 TEST(MachineLimits, RefusesAScenePastTheAvailableMemoryAndSaysHowMuchItNeeds) {
@@ -47,4 +47,4 @@ TEST(MachineLimits, TheCliRefusesAHugeSceneWithExitTwoBeforeAllocating) {
 }
 
 }  // namespace
-}  // namespace isph
+}  // namespace isph::machine_limits_test

@@ -10,7 +10,7 @@
 
 #include "app_test_util.hpp"
 
-namespace isph {
+namespace isph::main_test {
 namespace {
 
 namespace fs = std::filesystem;
@@ -124,4 +124,4 @@ TEST_F(CliTest, HelpAndVersionExitZero) {
 }
 
 }  // namespace
-}  // namespace isph
+}  // namespace isph::main_test

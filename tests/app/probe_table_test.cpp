@@ -7,7 +7,7 @@
 #include "sim/scene/scene_builder.hpp"
 #include "sim/state/probes.hpp"
 
-namespace isph {
+namespace isph::probe_table_test {
 namespace {
 
 ProbeSpec probe(const std::string& type, const std::string& name, const Vec3d& at, double x) {
@@ -74,4 +74,4 @@ TEST(ProbeTable, SamplesMatchTheProbeFunctions) {
 }
 
 }  // namespace
-}  // namespace isph
+}  // namespace isph::probe_table_test

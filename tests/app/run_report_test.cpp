@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-namespace isph {
+namespace isph::run_report_test {
 namespace {
 
 RunSummary summary() {
@@ -34,4 +34,4 @@ TEST(SummaryLine, NamesRemovedFluidAndSnappedWalls) {
 }
 
 }  // namespace
-}  // namespace isph
+}  // namespace isph::run_report_test

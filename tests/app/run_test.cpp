@@ -16,7 +16,7 @@
 #include "render/video_writer.hpp"
 #include "xml_lite.hpp"
 
-namespace isph {
+namespace isph::run_test {
 namespace {
 
 namespace fs = std::filesystem;
@@ -281,9 +281,9 @@ TEST(OutputTimes, MultiplesOfTheIntervalEndingExactlyAtTheEnd) {
 }
 
 }  // namespace
-}  // namespace isph
+}  // namespace isph::run_test
 
-namespace isph {
+namespace isph::run_test {
 namespace {
 
 // render.video_crf reaches the encoder: the same frames at a lower CRF (higher quality) make a
@@ -311,4 +311,4 @@ TEST(Run, VideoQualityIsTheScenesCrf) {
 }
 
 }  // namespace
-}  // namespace isph
+}  // namespace isph::run_test

@@ -11,7 +11,7 @@
 #include "render/output_error.hpp"
 #include "xml_lite.hpp"
 
-namespace isph {
+namespace isph::vtk_writer_test {
 namespace {
 
 std::string b64(const std::string& s) {
@@ -160,4 +160,4 @@ TEST(VtkWriter, WritesAtomicallyAndReportsUnwritablePaths) {
 }
 
 }  // namespace
-}  // namespace isph
+}  // namespace isph::vtk_writer_test

@@ -9,7 +9,7 @@
 
 #include "app_test_util.hpp"
 
-namespace isph {
+namespace isph::wave_gauges_test {
 namespace {
 
 // samples of a parabola at uneven times: the refined crest is its vertex, to round-off
@@ -116,4 +116,4 @@ TEST(WaveGauges, OneAndTwoThreadsGiveTheSameWave) {
 }
 
 }  // namespace
-}  // namespace isph
+}  // namespace isph::wave_gauges_test

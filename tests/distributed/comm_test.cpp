@@ -13,7 +13,7 @@
 
 #include "sim/core/rank_sums.hpp"
 
-namespace isph::distributed {
+namespace isph::distributed::comm_test {
 namespace {
 
 // a value per rank whose sum depends on the order it is added in
@@ -138,4 +138,4 @@ TEST(Comm, RoutePairsSendsAnElementToSeveralRanks) {
 }
 
 }  // namespace
-}  // namespace isph::distributed
+}  // namespace isph::distributed::comm_test

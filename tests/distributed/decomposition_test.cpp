@@ -19,7 +19,7 @@
 #include "sim/state/checkpoint.hpp"
 #include "step/stage_scene.hpp"
 
-namespace isph {
+namespace isph::decomposition_test {
 namespace {
 
 using distributed::max_over_ranks;
@@ -342,4 +342,4 @@ TEST(DecomposedStep, FluidLeavingTheDomainIsTakenOutAsOnOneProcess) {
 }
 
 }  // namespace
-}  // namespace isph
+}  // namespace isph::decomposition_test

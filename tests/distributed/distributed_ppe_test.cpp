@@ -19,7 +19,7 @@
 #include "sim/pressure/ppe_solver.hpp"
 #include "step/stage_scene.hpp"
 
-namespace isph::distributed {
+namespace isph::distributed::distributed_ppe_test {
 namespace {
 
 constexpr Real kDt = 2e-3;
@@ -292,4 +292,4 @@ TEST(DistributedPpe, SolversThatFactorTheWholeMatrixAreRefused) {
 }
 
 }  // namespace
-}  // namespace isph::distributed
+}  // namespace isph::distributed::distributed_ppe_test

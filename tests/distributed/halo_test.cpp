@@ -12,7 +12,7 @@
 
 #include "lattice.hpp"
 
-namespace isph::distributed {
+namespace isph::distributed::halo_test {
 namespace {
 
 using test::migrated;
@@ -136,4 +136,4 @@ TEST(Halo, WithinReachMarksTheGhostsWithinOneSupport2D) { check_within_reach<2>(
 TEST(Halo, WithinReachMarksTheGhostsWithinOneSupport3D) { check_within_reach<3>(14); }
 
 }  // namespace
-}  // namespace isph::distributed
+}  // namespace isph::distributed::halo_test

@@ -9,7 +9,7 @@
 
 #include "lattice.hpp"
 
-namespace isph::distributed {
+namespace isph::distributed::partition_test {
 namespace {
 
 using test::dealt_lattice;
@@ -106,4 +106,4 @@ TEST(Partition, MethodNamesAndBadIds) {
 }
 
 }  // namespace
-}  // namespace isph::distributed
+}  // namespace isph::distributed::partition_test

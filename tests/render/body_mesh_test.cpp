@@ -8,7 +8,7 @@
 #include <map>
 #include <utility>
 
-namespace isph::render {
+namespace isph::render::body_mesh_test {
 namespace {
 
 Vec3f vsub(const Vec3f& a, const Vec3f& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
@@ -114,4 +114,4 @@ TEST(BodyMesh, BodyMeshFollowsThePose) {
 }
 
 }  // namespace
-}  // namespace isph::render
+}  // namespace isph::render::body_mesh_test

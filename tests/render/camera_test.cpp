@@ -8,7 +8,7 @@
 #include <cmath>
 #include <stdexcept>
 
-namespace isph::render {
+namespace isph::render::camera_test {
 namespace {
 
 const PixelBox kBox{10, 20, 410, 320};  // 400 x 300 px
@@ -98,4 +98,4 @@ TEST(Camera, FittedCameraSeesEveryCornerObliquelyFromTheFrontRightAbove) {
 }
 
 }  // namespace
-}  // namespace isph::render
+}  // namespace isph::render::camera_test

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
-namespace isph::render {
+namespace isph::render::colorbar_test {
 namespace {
 
 void expect_ticks(const std::vector<double>& got, const std::vector<double>& want) {
@@ -95,4 +95,4 @@ TEST(FormatTick, ScientificForLongLabels) {
 }
 
 }  // namespace
-}  // namespace isph::render
+}  // namespace isph::render::colorbar_test

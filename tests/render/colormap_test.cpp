@@ -6,7 +6,7 @@
 #include <cstdlib>
 #include <stdexcept>
 
-namespace isph::render {
+namespace isph::render::colormap_test {
 namespace {
 
 // matplotlib 3.6 reference values (round(255 * cmap(t))), within one step of 8-bit rounding
@@ -86,4 +86,4 @@ TEST(Colormap, RgbaCarriesAlpha) {
 }
 
 }  // namespace
-}  // namespace isph::render
+}  // namespace isph::render::colormap_test

@@ -9,7 +9,7 @@
 #include "render/camera.hpp"
 #include "render/colormap.hpp"
 
-namespace isph::render {
+namespace isph::render::frame_builder_test {
 namespace {
 
 SceneSpec scene() {
@@ -477,4 +477,4 @@ TEST(TimeLabel, ThreeDecimals) {
 }
 
 }  // namespace
-}  // namespace isph::render
+}  // namespace isph::render::frame_builder_test

@@ -18,7 +18,7 @@
 #include "render/png_writer.hpp"
 #include "test_paths.hpp"
 
-namespace isph::render {
+namespace isph::render::gl_renderer_3d_test {
 namespace {
 
 constexpr Rgba kWhite{255, 255, 255, 255};
@@ -296,4 +296,4 @@ TEST(GlRenderer3d, TenThousandSpheresDrawFast) {
 }
 
 }  // namespace
-}  // namespace isph::render
+}  // namespace isph::render::gl_renderer_3d_test

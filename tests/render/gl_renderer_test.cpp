@@ -13,7 +13,7 @@
 #include "test_frames.hpp"
 #include "test_paths.hpp"
 
-namespace isph::render {
+namespace isph::render::gl_renderer_test {
 namespace {
 
 Rgba pixel(const Image& img, int x, int y) {
@@ -221,4 +221,4 @@ TEST(GlRenderer, TwentyThousandDiscsDrawFast) {
 }
 
 }  // namespace
-}  // namespace isph::render
+}  // namespace isph::render::gl_renderer_test

@@ -11,7 +11,7 @@
 
 #include "render/colormap.hpp"
 
-namespace isph::render {
+namespace isph::render::image_compare_test {
 namespace {
 
 // a non-uniform opaque test image, so the faded background is not one flat grey
@@ -199,4 +199,4 @@ TEST(ImageCompare, RejectsBadOptionsAndMalformedImages) {
 }
 
 }  // namespace
-}  // namespace isph::render
+}  // namespace isph::render::image_compare_test

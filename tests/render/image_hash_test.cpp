@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-namespace isph::render {
+namespace isph::render::image_hash_test {
 namespace {
 
 TEST(ImageHash, KnownFnv1aValues) {
@@ -26,4 +26,4 @@ TEST(ImageHash, SensitiveToEveryByteAndToShape) {
 }
 
 }  // namespace
-}  // namespace isph::render
+}  // namespace isph::render::image_hash_test

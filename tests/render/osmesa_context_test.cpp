@@ -4,7 +4,7 @@
 
 #include <stdexcept>
 
-namespace isph::render {
+namespace isph::render::osmesa_context_test {
 namespace {
 
 TEST(OsmesaContext, ReportsRendererAndVersion) {
@@ -27,4 +27,4 @@ TEST(OsmesaContext, TwoContextsCoexist) {
 TEST(OsmesaContext, RejectsEmptySize) { EXPECT_THROW(OsmesaContext(0, 10), std::invalid_argument); }
 
 }  // namespace
-}  // namespace isph::render
+}  // namespace isph::render::osmesa_context_test

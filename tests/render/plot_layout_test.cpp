@@ -5,7 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
-namespace isph::render {
+namespace isph::render::plot_layout_test {
 namespace {
 
 // a fixed-pitch stand-in for FreeType: every character is 0.6 em wide
@@ -120,4 +120,4 @@ TEST(PlotLayout, RoundUpEven) {
 }
 
 }  // namespace
-}  // namespace isph::render
+}  // namespace isph::render::plot_layout_test

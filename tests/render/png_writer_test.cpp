@@ -7,7 +7,7 @@
 #include "render/output_error.hpp"
 #include "test_paths.hpp"
 
-namespace isph::render {
+namespace isph::render::png_writer_test {
 namespace {
 
 namespace fs = std::filesystem;
@@ -88,4 +88,4 @@ TEST(PngWriter, ReadingMissingOrCorruptFileThrows) {
 }
 
 }  // namespace
-}  // namespace isph::render
+}  // namespace isph::render::png_writer_test

@@ -13,7 +13,7 @@
 #include "test_frames.hpp"
 #include "test_paths.hpp"
 
-namespace isph::render {
+namespace isph::render::render_golden_test {
 namespace {
 
 const std::string kGoldenPath = std::string(ISPH_SOURCE_DIR) + "/tests/golden/render_basic.json";
@@ -68,4 +68,4 @@ TEST(RenderGolden, BasicFrameMatchesStoredHash) {
 }
 
 }  // namespace
-}  // namespace isph::render
+}  // namespace isph::render::render_golden_test

@@ -9,7 +9,7 @@
 #include <cmath>
 #include <map>
 
-namespace isph::render {
+namespace isph::render::surface_line_test {
 namespace {
 
 // particles at ((i + 1/2) d0, (j + 1/2) d0) filling [0, W] x [0, H]
@@ -61,4 +61,4 @@ TEST(SurfaceLine, NoFluidNoLine) {
 }
 
 }  // namespace
-}  // namespace isph::render
+}  // namespace isph::render::surface_line_test

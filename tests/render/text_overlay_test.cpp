@@ -6,7 +6,7 @@
 
 #include "render/image_hash.hpp"
 
-namespace isph::render {
+namespace isph::render::text_overlay_test {
 namespace {
 
 Image blank(int w, int h) {
@@ -83,4 +83,4 @@ TEST(TextOverlay, MissingFontThrows) {
 }
 
 }  // namespace
-}  // namespace isph::render
+}  // namespace isph::render::text_overlay_test

@@ -12,7 +12,7 @@
 #include "render/output_error.hpp"
 #include "test_paths.hpp"
 
-namespace isph::render {
+namespace isph::render::video_writer_test {
 namespace {
 
 namespace fs = std::filesystem;
@@ -144,4 +144,4 @@ TEST(ProbeVideo, MissingFileThrows) {
 }
 
 }  // namespace
-}  // namespace isph::render
+}  // namespace isph::render::video_writer_test

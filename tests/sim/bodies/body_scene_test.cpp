@@ -9,7 +9,7 @@
 #include "body_run.hpp"
 #include "sim/bodies/rigid_body.hpp"
 
-namespace isph {
+namespace isph::body_scene_test {
 namespace {
 
 // bodies are validated like the rest of the scene
@@ -92,4 +92,4 @@ TEST(RigidBody, CylinderIsACircleOfParticles) {
 }
 
 }  // namespace
-}  // namespace isph
+}  // namespace isph::body_scene_test

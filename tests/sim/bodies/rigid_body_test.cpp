@@ -16,7 +16,7 @@
 #include "sim/state/probes.hpp"
 #include "sim/step/isph_step.hpp"
 
-namespace isph {
+namespace isph::rigid_body_test {
 namespace {
 
 // BodyRun and fixed_body_scene: body_run.hpp
@@ -392,4 +392,4 @@ TEST(RigidBody, OneAndTwoThreadsAreBitIdentical) {
 }
 
 }  // namespace
-}  // namespace isph
+}  // namespace isph::rigid_body_test

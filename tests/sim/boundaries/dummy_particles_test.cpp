@@ -17,7 +17,7 @@
 #include "sim/scene/scene_loader.hpp"
 #include "sim/state/diagnostics.hpp"
 
-namespace isph {
+namespace isph::dummy_particles_test {
 namespace {
 
 struct Built3 {
@@ -193,4 +193,4 @@ TEST(DummyParticles, FluidThroughAWallsFirstRowStopsTheRun) {
 }
 
 }  // namespace
-}  // namespace isph
+}  // namespace isph::dummy_particles_test

@@ -14,7 +14,7 @@
 
 #include "step/stage_scene.hpp"
 
-namespace isph {
+namespace isph::moving_wall_test {
 namespace {
 
 using test::StageScene2;
@@ -137,4 +137,4 @@ TEST(MovingWall, FollowsItsParticlesAfterFluidWasRemoved) {
 }
 
 }  // namespace
-}  // namespace isph
+}  // namespace isph::moving_wall_test

@@ -16,7 +16,7 @@
 #include "sim/state/diagnostics.hpp"
 #include "sim/step/isph_step.hpp"
 
-namespace isph {
+namespace isph::open_boundary_test {
 namespace {
 
 // a tank of still water with a floating box, and a block of water thrown over the tank's right
@@ -150,4 +150,4 @@ TEST(OpenBoundary, UnderStopLeavingFluidStopsTheRunAndNamesTheOption) {
 }
 
 }  // namespace
-}  // namespace isph
+}  // namespace isph::open_boundary_test

@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-namespace isph {
+namespace isph::sponge_layer_test {
 namespace {
 
 TEST(SpongeLayer, RateRampsQuadraticallyFromStartToEndAndHoldsBeyond) {
@@ -58,4 +58,4 @@ TEST(SpongeLayer, ActsAlongItsAxis) {
 }
 
 }  // namespace
-}  // namespace isph
+}  // namespace isph::sponge_layer_test

@@ -16,7 +16,7 @@
 #include "sim/core/neighbour_grid.hpp"
 #include "sim/core/sph_operators.hpp"
 
-namespace isph {
+namespace isph::wall_pressure_test {
 namespace {
 
 constexpr Real kRho = 1000, kDt = 2e-3, kD0 = 0.01;
@@ -164,4 +164,4 @@ TEST(WallPressure, CorrectedGradientBesideAMirrorBedIsHydrostatic) {
 }
 
 }  // namespace
-}  // namespace isph
+}  // namespace isph::wall_pressure_test

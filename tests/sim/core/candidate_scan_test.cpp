@@ -14,7 +14,7 @@
 #include <random>
 #include <vector>
 
-namespace isph {
+namespace isph::candidate_scan_test {
 namespace {
 
 template <int D>
@@ -148,4 +148,4 @@ TEST(CandidateScan, ThreeDimensionalScanKeepsThePlainTestsIndicesInOrder) {
 }
 
 }  // namespace
-}  // namespace isph
+}  // namespace isph::candidate_scan_test

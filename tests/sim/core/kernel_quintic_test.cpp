@@ -6,7 +6,7 @@
 #include <cmath>
 #include <numbers>
 
-namespace isph {
+namespace isph::kernel_quintic_test {
 namespace {
 
 // integral of W over R^D as a radial integral, composite Simpson with many intervals
@@ -64,4 +64,4 @@ TEST(QuinticKernel, DerivativeMatchesFiniteDifferenceAndGradientIsOdd) {
 }
 
 }  // namespace
-}  // namespace isph
+}  // namespace isph::kernel_quintic_test

@@ -15,7 +15,7 @@
 #include <span>
 #include <vector>
 
-namespace isph {
+namespace isph::neighbour_grid_test {
 namespace {
 
 template <int D>
@@ -280,4 +280,4 @@ TEST(NeighbourGrid, ListGrowsByASixteenthNotByDoubling) {
 }
 
 }  // namespace
-}  // namespace isph
+}  // namespace isph::neighbour_grid_test

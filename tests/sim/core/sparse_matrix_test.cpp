@@ -12,7 +12,7 @@
 #include <random>
 #include <vector>
 
-namespace isph {
+namespace isph::sparse_matrix_test {
 namespace {
 
 // rows of random lengths (0 to 60), and values of magnitudes up to 1e8 and down to 1e-8 and
@@ -90,4 +90,4 @@ TEST(CsrMatrix, ProductHasTheBitsOfEachRowSummedInColumnOrder) {
 }
 
 }  // namespace
-}  // namespace isph
+}  // namespace isph::sparse_matrix_test

@@ -10,7 +10,7 @@
 
 #include "sim/core/neighbour_grid.hpp"
 
-namespace isph {
+namespace isph::sph_operators_test {
 namespace {
 
 struct Lattice {
@@ -222,4 +222,4 @@ TEST(SphOperators, VelocityDivergenceOfALinearVelocity) {
 }
 
 }  // namespace
-}  // namespace isph
+}  // namespace isph::sph_operators_test

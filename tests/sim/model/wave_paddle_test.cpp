@@ -17,7 +17,7 @@
 #include "sim/boundaries/wall_leak.hpp"
 #include "sim/state/diagnostics.hpp"
 
-namespace isph {
+namespace isph::wave_paddle_test {
 namespace {
 
 struct GoringRow {
@@ -211,4 +211,4 @@ TEST(WavePaddle, MovingWallFollowsItsTrajectoryAndLetsNoFluidThrough) {
 }
 
 }  // namespace
-}  // namespace isph
+}  // namespace isph::wave_paddle_test

@@ -15,7 +15,7 @@
 #include "sim/pressure/ppe_solver.hpp"
 #include "test_matrices.hpp"
 
-namespace isph {
+namespace isph::multigrid_cycle_test {
 namespace {
 
 using test::nine_point;
@@ -322,4 +322,4 @@ TEST(MultigridCycle, ShortcutsKeepTheBitsOfTheTextbookCycle) {
 }
 
 }  // namespace
-}  // namespace isph
+}  // namespace isph::multigrid_cycle_test

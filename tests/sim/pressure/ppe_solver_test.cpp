@@ -13,7 +13,7 @@
 
 #include "test_matrices.hpp"
 
-namespace isph {
+namespace isph::ppe_solver_test {
 namespace {
 
 // 5-point Laplacian with Dirichlet boundary, n x n unknowns, as CSR (ascending columns)
@@ -163,9 +163,9 @@ TEST(PpeSolver, BitIdenticalForOneAndTwoThreads) {
 }
 
 }  // namespace
-}  // namespace isph
+}  // namespace isph::ppe_solver_test
 
-namespace isph {
+namespace isph::ppe_solver_test {
 namespace {
 
 // IC-PCG: the same solution as Jacobi-PCG to the tolerance, in fewer iterations (measured: 88
@@ -176,9 +176,9 @@ TEST(PpeSolverIc, SameSolutionInFewerIterationsAndBitIdentical) {
 }
 
 }  // namespace
-}  // namespace isph
+}  // namespace isph::ppe_solver_test
 
-namespace isph {
+namespace isph::ppe_solver_test {
 namespace {
 
 double max_rel_diff(const std::vector<Real>& a, const std::vector<Real>& b) {
@@ -336,4 +336,4 @@ TEST(PpeSolverAmg, SparsifiedCopyKeepsRowSumsAndSymmetry) {
 }
 
 }  // namespace
-}  // namespace isph
+}  // namespace isph::ppe_solver_test

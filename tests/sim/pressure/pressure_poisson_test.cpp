@@ -16,7 +16,7 @@
 
 #include "sim/boundaries/dummy_particles.hpp"
 
-namespace isph {
+namespace isph::pressure_poisson_test {
 namespace {
 
 constexpr Real kD0 = 0.01, kRho0 = 1000;
@@ -331,4 +331,4 @@ TEST(PressurePoisson, PaperRuleMakesWallsInReachOfTheFluidUnknowns) {
 }
 
 }  // namespace
-}  // namespace isph
+}  // namespace isph::pressure_poisson_test

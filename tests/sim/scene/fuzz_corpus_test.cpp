@@ -16,7 +16,7 @@
 #include "sim/scene/scene_loader.hpp"
 #include "sim/scene/scene_size.hpp"
 
-namespace isph {
+namespace isph::fuzz_corpus_test {
 namespace {
 
 TEST(FuzzCorpus, EveryInputLoadsOrIsRefusedWithInputError) {
@@ -75,4 +75,4 @@ TEST(FuzzCorpus, DeepNestingIsRefusedWithItsLimit) {
 }
 
 }  // namespace
-}  // namespace isph
+}  // namespace isph::fuzz_corpus_test

@@ -8,7 +8,7 @@
 #include "scene_test_util.hpp"
 #include "sim/scene/scene_loader.hpp"
 
-namespace isph::scene_test {
+namespace isph::scene_test::geometry_sections_test {
 namespace {
 
 TEST(SceneLoader, ThreeDimensionalVectorsHaveThreeEntries) {
@@ -54,6 +54,10 @@ TEST(SceneLoader, SpongeLayersAlongAnyAxis) {
 }
 
 }  // namespace
+}  // namespace isph::scene_test::geometry_sections_test
+
+// declared in scene_test_util.hpp, collected by scene_loader_test.cpp
+namespace isph::scene_test {
 
 // boxes outside the domain or too thin, walls, the wave and its paddle, bodies, sponges
 std::vector<BadScene> bad_geometry_scenes() {

@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-namespace isph {
+namespace isph::json_reader_test {
 namespace {
 
 using nlohmann::json;
@@ -36,4 +36,4 @@ TEST(JsonReader, LongValuesAreTruncatedInMessages) {
 }
 
 }  // namespace
-}  // namespace isph
+}  // namespace isph::json_reader_test

@@ -9,7 +9,7 @@
 #include "sim/scene/scene_builder.hpp"
 #include "sim/scene/scene_loader.hpp"
 
-namespace isph::scene_test {
+namespace isph::scene_test::method_sections_test {
 namespace {
 
 // issue 35's options: the fluid-side box normal in "stabilised" (the dummies' own in "paper"),
@@ -94,6 +94,10 @@ TEST(SceneLoader, VelocityFilterKeysDefaultToEveryFourthStep) {
 }
 
 }  // namespace
+}  // namespace isph::scene_test::method_sections_test
+
+// declared in scene_test_util.hpp, collected by scene_loader_test.cpp
+namespace isph::scene_test {
 
 // physics and method values out of range or of the wrong type
 std::vector<BadScene> bad_method_scenes() {

@@ -8,7 +8,7 @@
 #include "scene_test_util.hpp"
 #include "sim/scene/scene_loader.hpp"
 
-namespace isph::scene_test {
+namespace isph::scene_test::render_figure_sections_test {
 namespace {
 
 TEST(SceneLoader, FigureBlockTakesTheRenderDefaults) {
@@ -109,6 +109,10 @@ INSTANTIATE_TEST_SUITE_P(SceneLoaderView3d, BadSceneTest, ::testing::ValuesIn(ba
                          });
 
 }  // namespace
+}  // namespace isph::scene_test::render_figure_sections_test
+
+// declared in scene_test_util.hpp, collected by scene_loader_test.cpp
+namespace isph::scene_test {
 
 // render and figure keys
 std::vector<BadScene> bad_render_figure_scenes() {

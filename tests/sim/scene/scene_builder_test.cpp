@@ -13,7 +13,7 @@
 #include "sim/boundaries/dummy_particles.hpp"
 #include "sim/scene/scene_loader.hpp"
 
-namespace isph {
+namespace isph::scene_builder_test {
 namespace {
 
 template <int D>
@@ -174,4 +174,4 @@ TEST(SceneBuilder, BlocksAndBodiesTakeTheirNodesOutOfTheFluid) {
 }
 
 }  // namespace
-}  // namespace isph
+}  // namespace isph::scene_builder_test

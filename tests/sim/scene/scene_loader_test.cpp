@@ -15,7 +15,7 @@
 
 #include "scene_test_util.hpp"
 
-namespace isph::scene_test {
+namespace isph::scene_test::scene_loader_test {
 namespace {
 
 TEST(SceneLoader, MinimalSceneGivesDocumentedDefaults) {
@@ -270,4 +270,4 @@ TEST(SceneLoader, LoadsFromFileAndNamesItInErrors) {
 }
 
 }  // namespace
-}  // namespace isph::scene_test
+}  // namespace isph::scene_test::scene_loader_test

@@ -8,7 +8,7 @@
 #include "scene_test_util.hpp"
 #include "sim/scene/scene_loader.hpp"
 
-namespace isph::scene_test {
+namespace isph::scene_test::scene_overrides_test {
 namespace {
 
 TEST(SceneLoader, OverridesAreAppliedBeforeValidation) {
@@ -28,6 +28,10 @@ TEST(SceneLoader, OverridesAreAppliedBeforeValidation) {
 }
 
 }  // namespace
+}  // namespace isph::scene_test::scene_overrides_test
+
+// declared in scene_test_util.hpp, collected by scene_loader_test.cpp
+namespace isph::scene_test {
 
 // malformed overrides (source "--set") and bad values they set
 std::vector<BadScene> bad_override_scenes() {

@@ -10,7 +10,7 @@
 #include "sim/scene/scene_builder.hpp"
 #include "sim/scene/scene_loader.hpp"
 
-namespace isph {
+namespace isph::scene_size_test {
 namespace {
 
 TEST(SceneSize, BoundsTheBuiltParticleCountsOfEveryScene) {
@@ -51,4 +51,4 @@ TEST(SceneSize, AnAbsurdSpacingGivesAHugeFiniteOrInfiniteCountNotAnOverflow) {
 }
 
 }  // namespace
-}  // namespace isph
+}  // namespace isph::scene_size_test

@@ -8,7 +8,7 @@
 #include "sim/scene/scene_builder.hpp"
 #include "sim/scene/scene_loader.hpp"
 
-namespace isph::scene_test {
+namespace isph::scene_test::time_solver_sections_test {
 namespace {
 
 // amg_reuse unset: 20 solves a hierarchy without bodies, 10 with (default_amg_reuse); a scene's
@@ -30,6 +30,10 @@ TEST(SceneLoader, AmgReuseDefaultsBySceneAndKeepsANamedValue) {
 }
 
 }  // namespace
+}  // namespace isph::scene_test::time_solver_sections_test
+
+// declared in scene_test_util.hpp, collected by scene_loader_test.cpp
+namespace isph::scene_test {
 
 // time and solver keys
 std::vector<BadScene> bad_time_solver_scenes() {

@@ -8,7 +8,7 @@
 #include "run_scene.hpp"
 #include "sim/pressure/solver_cache_io.hpp"
 
-namespace isph {
+namespace isph::checkpoint_test {
 namespace {
 
 // the floating box at d0 = 0.01 m: fluid, walls and a rigid body
@@ -72,4 +72,4 @@ TEST(Checkpoint, TruncatedOrForeignRecordsAreRefused) {
 }
 
 }  // namespace
-}  // namespace isph
+}  // namespace isph::checkpoint_test

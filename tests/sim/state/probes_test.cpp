@@ -7,7 +7,7 @@
 
 #include <gtest/gtest.h>
 
-namespace isph {
+namespace isph::probes_test {
 namespace {
 
 constexpr Real kD0 = 0.125;  // binary fraction: lattice positions are exact
@@ -198,4 +198,4 @@ TEST(MechanicalEnergy, SumsTheFluidAlone) {
 }
 
 }  // namespace
-}  // namespace isph
+}  // namespace isph::probes_test

@@ -12,7 +12,7 @@
 #include "sim/state/diagnostics.hpp"
 #include "stage_scene.hpp"
 
-namespace isph {
+namespace isph::choose_time_step_test {
 namespace {
 
 using test::StageScene2;
@@ -155,4 +155,4 @@ TEST(ChooseTimeStep, StepBelowTheFloorIsACollapse) {
 }
 
 }  // namespace
-}  // namespace isph
+}  // namespace isph::choose_time_step_test

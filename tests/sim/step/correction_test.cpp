@@ -10,7 +10,7 @@
 
 #include "stage_scene.hpp"
 
-namespace isph {
+namespace isph::correction_test {
 namespace {
 
 using test::StageScene2;
@@ -120,4 +120,4 @@ TEST(Correction, SymmetricGradientCancelsGravityWhereTheSupportIsFull) {
 }
 
 }  // namespace
-}  // namespace isph
+}  // namespace isph::correction_test

@@ -9,7 +9,7 @@
 
 #include "stage_scene.hpp"
 
-namespace isph {
+namespace isph::motion_test {
 namespace {
 
 using test::StageScene2;
@@ -114,4 +114,4 @@ TEST(Motion, CollisionBouncesAnApproachingClosePairApart) {
 }
 
 }  // namespace
-}  // namespace isph
+}  // namespace isph::motion_test

@@ -11,7 +11,7 @@
 #include "run_scene.hpp"
 #include "stage_scene.hpp"
 
-namespace isph {
+namespace isph::particle_geometry_test {
 namespace {
 
 using test::StageScene2;
@@ -203,4 +203,4 @@ TEST(ParticleGeometry, WallRowsWithoutWallsChangeNoBit) {
 }
 
 }  // namespace
-}  // namespace isph
+}  // namespace isph::particle_geometry_test

@@ -9,7 +9,7 @@
 
 #include "stage_scene.hpp"
 
-namespace isph {
+namespace isph::prediction_test {
 namespace {
 
 using test::StageScene2;
@@ -125,4 +125,4 @@ TEST(Prediction, HalfSpacingSurfaceValuesFromTheLaggedGradient) {
 }
 
 }  // namespace
-}  // namespace isph
+}  // namespace isph::prediction_test

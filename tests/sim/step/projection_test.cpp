@@ -12,7 +12,7 @@
 #include "sim/state/diagnostics.hpp"
 #include "stage_scene.hpp"
 
-namespace isph {
+namespace isph::projection_test {
 namespace {
 
 using test::StageScene2;
@@ -119,4 +119,4 @@ TEST(Projection, SolveThatCannotConvergeThrowsNamingTheSolver) {
 }
 
 }  // namespace
-}  // namespace isph
+}  // namespace isph::projection_test

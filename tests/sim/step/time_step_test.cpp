@@ -15,7 +15,7 @@
 #include "sim/scene/scene_loader.hpp"
 #include "sim/step/isph_step.hpp"
 
-namespace isph {
+namespace isph::time_step_test {
 namespace {
 
 constexpr Real kInf = std::numeric_limits<Real>::infinity();
@@ -156,4 +156,4 @@ TEST(TimeStep, AdvanceLandsOnTheOutputTimeExactly) {
 }
 
 }  // namespace
-}  // namespace isph
+}  // namespace isph::time_step_test

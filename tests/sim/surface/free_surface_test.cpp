@@ -11,7 +11,7 @@
 #include "sim/scene/scene_loader.hpp"
 #include "sim/step/isph_step.hpp"
 
-namespace isph {
+namespace isph::free_surface_test {
 namespace {
 
 // a drop of 2 x 2 x 2 particles in the corner of a tank, falling at 1 m/s into it: one step
@@ -45,4 +45,4 @@ TEST(FreeSurface, ADropInA3DCornerHoldsNoPressure) {
 }
 
 }  // namespace
-}  // namespace isph
+}  // namespace isph::free_surface_test

@@ -7,7 +7,7 @@
 
 #include <vector>
 
-namespace isph {
+namespace isph::particle_collision_test {
 namespace {
 
 struct Pairs {
@@ -81,4 +81,4 @@ TEST(ParticleCollision, WallIsAnImmovablePartner) {
 }
 
 }  // namespace
-}  // namespace isph
+}  // namespace isph::particle_collision_test

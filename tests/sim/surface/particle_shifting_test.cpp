@@ -12,7 +12,7 @@
 #include <cmath>
 #include <vector>
 
-namespace isph {
+namespace isph::particle_shifting_test {
 namespace {
 
 constexpr Real kD0 = 0.01;
@@ -210,4 +210,4 @@ TEST(ParticleShifting, WallsAndBodiesStayAndFluidStopsShortOfAWall) {
 }
 
 }  // namespace
-}  // namespace isph
+}  // namespace isph::particle_shifting_test

@@ -16,7 +16,7 @@
 #include "run_scene.hpp"
 #include "sim/scene/scene_builder.hpp"
 
-namespace isph {
+namespace isph::velocity_filter_test {
 namespace {
 
 // a block of fluid on a lattice of spacing d0, with a free surface at the top, three layers of
@@ -369,4 +369,4 @@ TEST(VelocityFilter, ActsOnEveryIntervalthStepOnly) {
 }
 
 }  // namespace
-}  // namespace isph
+}  // namespace isph::velocity_filter_test

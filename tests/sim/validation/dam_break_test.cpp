@@ -10,7 +10,7 @@
 #include "sim/state/front_error.hpp"
 #include "sim/state/probes.hpp"
 
-namespace isph {
+namespace isph::dam_break_test {
 namespace {
 
 TEST(DamBreak, SurgeFrontMatchesMartinMoyceAtA40) {
@@ -67,9 +67,9 @@ TEST(DamBreak, BitIdenticalForOneAndTwoThreads) {
 }
 
 }  // namespace
-}  // namespace isph
+}  // namespace isph::dam_break_test
 
-namespace isph {
+namespace isph::dam_break_test {
 namespace {
 
 // The PPE solvers are interchangeable: each solves the same system to the same tolerance, so the
@@ -109,4 +109,4 @@ TEST(DamBreak, SolversGiveTheSameFlow) {
 }
 
 }  // namespace
-}  // namespace isph
+}  // namespace isph::dam_break_test

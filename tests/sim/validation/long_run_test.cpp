@@ -10,7 +10,7 @@
 #include "run_scene.hpp"
 #include "sim/state/probes.hpp"
 
-namespace isph {
+namespace isph::long_run_test {
 namespace {
 
 // kinetic + potential energy of the fluid, per metre of span [J/m] (the energy probes)
@@ -83,4 +83,4 @@ TEST(LongRun, DamBreakRunsTenSecondsAndSettles) {
 }
 
 }  // namespace
-}  // namespace isph
+}  // namespace isph::long_run_test

@@ -16,7 +16,7 @@
 #include "sim/state/probes.hpp"
 #include "sim/step/isph_step.hpp"
 
-namespace isph {
+namespace isph::solver_3d_test {
 namespace {
 
 struct Run3 {
@@ -296,4 +296,4 @@ TEST(Solver3D, FreeingThePairsAndMatrixBetweenStepsChangesNoBit) {
 }
 
 }  // namespace
-}  // namespace isph
+}  // namespace isph::solver_3d_test

@@ -8,7 +8,7 @@
 #include "run_scene.hpp"
 #include "sim/state/diagnostics.hpp"
 
-namespace isph {
+namespace isph::still_water_test {
 namespace {
 
 struct StillWaterCheck {
@@ -100,4 +100,4 @@ TEST(StillWater, PaperPresetIsNotStable) {
 }
 
 }  // namespace
-}  // namespace isph
+}  // namespace isph::still_water_test

@@ -12,7 +12,7 @@
 #include "sim/core/neighbour_grid.hpp"
 #include "sim/surface/free_surface.hpp"
 
-namespace isph {
+namespace isph::water_entry_test {
 namespace {
 
 constexpr Real kD = 0.11, kG = 9.81;
@@ -97,4 +97,4 @@ TEST(WaterEntry, VentilationLiftsOnlySuctionBesideABodyNearTheSurface) {
 }
 
 }  // namespace
-}  // namespace isph
+}  // namespace isph::water_entry_test
