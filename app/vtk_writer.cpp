@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <cstring>
 #include <stdexcept>
+#include <type_traits>
 
 #include "app/atomic_write.hpp"
 
@@ -36,22 +37,59 @@ std::string xml_attr(const std::string& s) {
     return r;
 }
 
+// one array of a particle file: a piece's .vtp writes it, the .pvtp declares it
+struct ArrayKind {
+    const char* type;
+    const char* name;
+    int components;
+};
+constexpr ArrayKind kVelocity{"Float64", "velocity", 3};
+constexpr ArrayKind kPressure{"Float64", "pressure", 1};
+constexpr ArrayKind kDensity{"Float64", "density", 1};
+constexpr ArrayKind kKind{"Int32", "kind", 1};
+constexpr ArrayKind kId{"Int64", "id", 1};  // a piece's only (the particle's index in the state)
+constexpr ArrayKind kPoints{"Float64", "Points", 3};
+// the point data in file order
+constexpr ArrayKind kPointData[] = {kVelocity, kPressure, kDensity, kKind, kId};
+
+template <class T>
+constexpr const char* vtk_type() {
+    if constexpr (std::is_same_v<T, double>)
+        return "Float64";
+    else if constexpr (std::is_same_v<T, std::int32_t>)
+        return "Int32";
+    else {
+        static_assert(std::is_same_v<T, std::int64_t>, "a particle file holds these three types");
+        return "Int64";
+    }
+}
+
 // an inline binary DataArray: base64 of (UInt64 byte count, then the values), as VTK's own
 // uncompressed writer encodes it (one base64 stream for header and data)
 template <class T>
-void data_array(std::string& out, const char* type, const char* name, int components,
-                const std::vector<T>& values) {
+void data_array(std::string& out, const ArrayKind& a, const std::vector<T>& values) {
+    if (std::strcmp(vtk_type<T>(), a.type) != 0)
+        throw std::logic_error(std::string("vtp_text: array ") + a.name + " is " + a.type);
     const std::uint64_t nbytes = values.size() * sizeof(T);
     std::vector<unsigned char> bytes(sizeof nbytes + nbytes);
     std::memcpy(bytes.data(), &nbytes, sizeof nbytes);
     if (nbytes > 0) std::memcpy(bytes.data() + sizeof nbytes, values.data(), nbytes);
     out += "        <DataArray type=\"";
-    out += type;
+    out += a.type;
     out += "\" Name=\"";
-    out += name;
-    out += "\" NumberOfComponents=\"" + std::to_string(components) + "\" format=\"binary\">\n";
+    out += a.name;
+    out += "\" NumberOfComponents=\"" + std::to_string(a.components) + "\" format=\"binary\">\n";
     out += "          " + base64(bytes) + "\n";
     out += "        </DataArray>\n";
+}
+
+// the declaration of a piece's array in the .pvtp
+void p_data_array(std::string& out, const ArrayKind& a) {
+    out += "      <PDataArray type=\"";
+    out += a.type;
+    out += "\" Name=\"";
+    out += a.name;
+    out += "\" NumberOfComponents=\"" + std::to_string(a.components) + "\"/>\n";
 }
 
 }  // namespace
@@ -120,19 +158,18 @@ std::string vtp_text(const Particles<D>& pa, std::span<const Real> density, doub
     out += "    <Piece NumberOfPoints=\"" + std::to_string(n) + "\" NumberOfVerts=\"" +
            std::to_string(n) + "\" NumberOfLines=\"0\" NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n";
     out += "      <PointData Scalars=\"pressure\" Vectors=\"velocity\">\n";
-    data_array(out, "Float64", "velocity", 3, u);
-    data_array(out, "Float64", "pressure", 1, p);
-    data_array(out, "Float64", "density", 1, rho);
-    data_array(out, "Int32", "kind", 1, kind);
-    if (!id.empty())
-        data_array(out, "Int64", "id", 1, std::vector<std::int64_t>(id.begin(), id.end()));
+    data_array(out, kVelocity, u);
+    data_array(out, kPressure, p);
+    data_array(out, kDensity, rho);
+    data_array(out, kKind, kind);
+    if (!id.empty()) data_array(out, kId, std::vector<std::int64_t>(id.begin(), id.end()));
     out += "      </PointData>\n";
     out += "      <Points>\n";
-    data_array(out, "Float64", "Points", 3, x);
+    data_array(out, kPoints, x);
     out += "      </Points>\n";
     out += "      <Verts>\n";
-    data_array(out, "Int64", "connectivity", 1, connectivity);
-    data_array(out, "Int64", "offsets", 1, offsets);
+    data_array(out, {"Int64", "connectivity", 1}, connectivity);
+    data_array(out, {"Int64", "offsets", 1}, offsets);
     out += "      </Verts>\n";
     out += "    </Piece>\n";
     out += "  </PolyData>\n";
@@ -154,14 +191,10 @@ std::string pvtp_text(const std::vector<std::string>& pieces) {
         "header_type=\"UInt64\">\n";
     out += "  <PPolyData GhostLevel=\"0\">\n";
     out += "    <PPointData Scalars=\"pressure\" Vectors=\"velocity\">\n";
-    out += "      <PDataArray type=\"Float64\" Name=\"velocity\" NumberOfComponents=\"3\"/>\n";
-    out += "      <PDataArray type=\"Float64\" Name=\"pressure\" NumberOfComponents=\"1\"/>\n";
-    out += "      <PDataArray type=\"Float64\" Name=\"density\" NumberOfComponents=\"1\"/>\n";
-    out += "      <PDataArray type=\"Int32\" Name=\"kind\" NumberOfComponents=\"1\"/>\n";
-    out += "      <PDataArray type=\"Int64\" Name=\"id\" NumberOfComponents=\"1\"/>\n";
+    for (const ArrayKind& a : kPointData) p_data_array(out, a);
     out += "    </PPointData>\n";
     out += "    <PPoints>\n";
-    out += "      <PDataArray type=\"Float64\" Name=\"Points\" NumberOfComponents=\"3\"/>\n";
+    p_data_array(out, kPoints);
     out += "    </PPoints>\n";
     for (const std::string& p : pieces) out += "    <Piece Source=\"" + xml_attr(p) + "\"/>\n";
     out += "  </PPolyData>\n";
