@@ -156,9 +156,9 @@ bool Decomposition<D>::rebalance() {
 }
 
 template <int D>
-void Decomposition<D>::add_ghosts(Real support) {
+void Decomposition<D>::add_ghosts(Real support, Real supports) {
     halo_ = distributed::find_halo<D>(std::span<const Vec<D>>(s_.particles.x.data(), n_owned_),
-                                      halo_supports_ * support);
+                                      supports * support);
     each_field(s_, id_, [&](auto& v) {
         using T = typename std::decay_t<decltype(v)>::value_type;
         const std::vector<T> ghosts =
@@ -238,7 +238,7 @@ std::vector<Real> Decomposition<D>::from_all_ranks(std::span<const Real> mine) c
 
 template <int D>
 StepReport Decomposition<D>::advance(const Params<D>& prm, StepWorkspace<D>& ws, Real t_next) {
-    add_ghosts(prm.kernel.support());
+    add_ghosts(prm.kernel.support(), halo_supports_);
     const Params<D>& stepped = rank_model(prm);
     // a failure found on one rank stops every rank, with its diagnosis: the ranks agree on
     // whether any failed after the step and after the checks of its end

@@ -80,12 +80,13 @@ class Decomposition final : public RankCoupling<D> {
     /// Their global ids (each one's index in the whole state), in ascending order.
     std::span<const std::int64_t> owned_ids() const { return {id_.data(), n_owned_}; }
 
-    /// f(particles) with this rank's ghosts (the step's halo, from a kernel support `support`)
-    /// after its owned_count() own particles, which come first; the ghosts are dropped again
-    /// after (collective). For an output that sums over the neighbours of the owned particles.
+    /// f(particles) with this rank's ghosts within one kernel support `support` of its owned
+    /// particles, after its owned_count() own particles, which come first; the ghosts are
+    /// dropped again after (collective). For an output that sums over the neighbours of the
+    /// owned particles: one support is all such a sum reads, where a step needs its halo's.
     template <class F>
     void with_ghosts(Real support, F&& f) {
-        add_ghosts(support);
+        add_ghosts(support, 1);
         struct Drop {
             Decomposition& d;
             ~Drop() { d.drop_ghosts(); }
@@ -103,8 +104,8 @@ class Decomposition final : public RankCoupling<D> {
    private:
     /// The largest rank's share of the last step's work over the mean (1: balanced; collective).
     double load_imbalance() const;
-    /// The ghosts within halo_supports_ kernel supports, and which of them get neighbour rows.
-    void add_ghosts(Real support);
+    /// The ghosts within `supports` kernel supports, and which of them get neighbour rows.
+    void add_ghosts(Real support, Real supports);
     void drop_ghosts();
     /// Takes the owned fluid that left the domain out, with its ids (not collective); returns
     /// those ids.
