@@ -49,11 +49,13 @@ class Model:
         c = meas["calibration"]
         self.phi = c["rows_per_particle"]
         rows = self.phi * c["owned_per_rank"]
-        other = (c["step_s"] - c["ppe_solve_s"] - c["ppe_setup_s"]) / c["steps"]
+        # run.json's ppe_solve holds the preconditioner's setup ("of which setup")
+        other = (c["step_s"] - c["ppe_solve_s"]) / c["steps"]
+        iterating = c["ppe_solve_s"] - c["ppe_setup_s"]
         # every stage outside the PPE, per owned particle and inner ghost (the ghosts beyond one
         # support get no neighbour rows)
         self.c_work = other / (c["owned_per_rank"] * (1.0 + c["g1"]))
-        self.c_row = c["ppe_solve_s"] / c["steps"] / (rows * c["iterations_per_solve"])
+        self.c_row = iterating / c["steps"] / (rows * c["iterations_per_solve"])
         self.c_setup = c["ppe_setup_s"] / c["steps"] / rows  # kept hierarchies, per step
         mem = meas["memory"]
         self.bytes_local = mem["bytes_per_owned"] / (1.0 + mem["g2"])
