@@ -20,9 +20,10 @@ set(ISPH_TEST_PCH <gtest/gtest.h> <Eigen/Core> <Eigen/Dense> <cmath> <vector> <s
     <filesystem>)
 # and the test files of one folder (a concern) build as one unity file: they share the project's
 # headers too, the larger part of a test file's compile time (bench/README.md, "The test files as
-# unity builds"). Each file keeps its helpers in a namespace named after the file
-# (isph::<file>::), so merging the files changes no name lookup. ISPH_UNITY_TESTS=OFF builds each
-# file alone, which checks that every file includes what it uses.
+# unity builds"). Each file keeps its helpers in a namespace named after the file (inside its
+# folder's: isph::prediction_test, isph::render::camera_test), so that no file-local name of one
+# file meets another's. ISPH_UNITY_TESTS=OFF builds each file alone, which checks that every file
+# includes what it uses (a header an earlier file of the group included is visible to the later).
 option(ISPH_UNITY_TESTS "Build the test files of a folder as one unity file" ON)
 function(isph_unity_by_folder target)
   if(NOT ISPH_UNITY_TESTS)
